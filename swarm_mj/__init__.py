@@ -1,0 +1,26 @@
+"""swarm_mj: region-based shape control of a robot swarm (Lan et al., 2018) simulated in MuJoCo.
+
+The public API is small: load a scenario, run it, read the result.
+
+    >>> from swarm_mj import load_scenario, run_scenario
+    >>> result = run_scenario(load_scenario("scenarios/smoke.yaml"), dynamics="ideal")
+    >>> result.passed
+"""
+
+from __future__ import annotations
+
+__version__ = "0.1.0"
+
+from swarm_mj.config import Scenario, ScenarioError, load_scenario, parse_scenario
+from swarm_mj.sim import RunResult, Simulation, run_scenario
+
+__all__ = [
+    "RunResult",
+    "Scenario",
+    "ScenarioError",
+    "Simulation",
+    "__version__",
+    "load_scenario",
+    "parse_scenario",
+    "run_scenario",
+]

@@ -1,0 +1,3 @@
+from swarm_mj.cli import entry
+
+entry()

@@ -1,0 +1,160 @@
+"""Command line: ``swarm-mj run|model|validate|list``. A thin layer over the library.
+
+Exit codes: 0 success, 1 an expectation failed or the run diverged / was interrupted, 2 bad input.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import signal
+import sys
+import traceback
+from collections.abc import Sequence
+from pathlib import Path
+from types import FrameType
+
+from swarm_mj.config import SCENARIO_DIR, ScenarioError, load_scenario, scenario_path
+
+EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> None:  # argparse prints usage and exits 2; keep it one line
+        self.exit(EXIT_BAD_INPUT, f"swarm-mj: error: {message} (see --help)\n")
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = _Parser(
+        prog="swarm-mj",
+        description="Region-based shape control of a robot swarm with an adaptive RBF network "
+        "(Lan et al. 2018), simulated in MuJoCo. SCENARIO is a YAML file or the name of a "
+        f"shipped scenario in {SCENARIO_DIR.name}/ (see 'swarm-mj list').",
+    )
+    p.add_argument("--debug", action="store_true", help="show Python tracebacks on errors")
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=_Parser)
+
+    run = sub.add_parser("run", help="run a scenario, check its expectations, print a summary",
+                         description="Run a scenario in MuJoCo, print a summary table of its "
+                         "expectations and exit 1 if one fails or the run diverges.")
+    run.add_argument("scenario", metavar="SCENARIO")
+    run.add_argument("--dynamics", choices=["contact", "ideal"],
+                     help="contact: robots and walls touch; ideal: contacts disabled (default: the "
+                     "scenario's simulation.dynamics)")
+    run.add_argument("--seed", type=int, help="seed of the initial state (default: the scenario's)")
+    run.add_argument("--duration", type=float, help="simulated seconds (default: the scenario's)")
+    run.add_argument("--summary", type=Path, metavar="FILE", help="write a JSON summary here")
+    run.add_argument("--quiet", action="store_true", help="no progress on stderr")
+
+    model = sub.add_parser("model", help="write a scenario's generated MJCF model",
+                           description="Write the MJCF that swarm_mj builds for a scenario.")
+    model.add_argument("scenario", metavar="SCENARIO")
+    model.add_argument("-o", "--output", type=Path, required=True, metavar="FILE.xml")
+
+    val = sub.add_parser("validate", help="check scenario files without running them",
+                         description="Load each scenario strictly and build its model.")
+    val.add_argument("scenarios", nargs="+", metavar="SCENARIO")
+
+    sub.add_parser("list", help="list the shipped scenarios", description="List shipped scenarios.")
+    return p
+
+
+def _progress(name: str, dynamics: str):  # type: ignore[no-untyped-def]
+    def report(t: float, duration: float, sample: dict[str, float]) -> None:
+        sys.stderr.write(
+            f"{name} [{dynamics}] t={t:6.2f}/{duration:g} s ({100 * t / duration:3.0f}%)  "
+            f"inside={sample['inside_fraction']:.2f}  min_dist={sample['min_distance']:.2f} m\n"
+        )
+        sys.stderr.flush()
+
+    return report
+
+
+def _write_json(path: Path, doc: object) -> None:
+    """Write atomically: a crash never leaves a half-written summary under the final name."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    tmp.write_text(json.dumps(doc, indent=2))
+    tmp.replace(path)
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    from swarm_mj.sim import Simulation
+
+    scenario = load_scenario(scenario_path(args.scenario))
+    if args.duration is not None and not args.duration > 0:
+        raise ScenarioError(f"--duration: {args.duration!r} must be a positive number of seconds")
+    sim = Simulation(scenario, dynamics=args.dynamics, seed=args.seed, duration=args.duration)
+    sc = sim.scenario
+    progress = None if args.quiet else _progress(sc.name, sc.simulation.dynamics)
+    result = sim.run(progress=progress)
+    print(f"{sc.name}  seed={sc.seed}  dynamics={sc.simulation.dynamics}  status={result.status}  "
+          f"simulated={result.times[-1] if len(result.times) else 0:.2f} s  wall={result.wall_time:.1f} s")
+    if result.message:
+        print(f"  {result.message}")
+    width = max((len(c.expectation.text) for c in result.checks), default=10)
+    for c in result.checks:
+        if c.observed is None:
+            observed = "n/a (the run ended before)"
+        else:
+            observed = f"{c.observed:.4g} at t={c.observed_time:.2f} s"
+        print(f"  {'PASS' if c.passed else 'FAIL'}  {c.expectation.text:<{width}}  worst: {observed}")
+    if args.summary:
+        _write_json(args.summary, result.summary())
+    print("PASSED" if result.passed else "FAILED")
+    return EXIT_OK if result.passed else EXIT_FAILED
+
+
+def cmd_model(args: argparse.Namespace) -> int:
+    from swarm_mj.model import write_model
+
+    scenario = load_scenario(scenario_path(args.scenario))
+    path = write_model(scenario, args.output)
+    print(f"wrote {path}")
+    return EXIT_OK
+
+
+def cmd_validate(args: argparse.Namespace) -> int:
+    from swarm_mj.model import build_spec
+
+    for name in args.scenarios:
+        scenario = load_scenario(scenario_path(name))
+        build_spec(scenario).compile()
+        print(f"ok  {name}  ({scenario.robots.count} robots, {scenario.simulation.duration:g} s)")
+    return EXIT_OK
+
+
+def cmd_list(args: argparse.Namespace) -> int:
+    for path in sorted(SCENARIO_DIR.glob("*.yaml")):
+        try:
+            desc = load_scenario(path).description
+        except ScenarioError as err:
+            desc = f"(invalid: {err})"
+        print(f"{path.stem:<20} {desc}")
+    return EXIT_OK
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    handlers = {"run": cmd_run, "model": cmd_model, "validate": cmd_validate, "list": cmd_list}
+    try:
+        return handlers[args.command](args)
+    except ScenarioError as err:
+        if args.debug:
+            traceback.print_exc()
+        print(f"swarm-mj: error: {err}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+
+
+def _sigterm(signum: int, frame: FrameType | None) -> None:
+    raise KeyboardInterrupt  # the step loop stops at the next step and keeps what it recorded
+
+
+def entry() -> None:
+    signal.signal(signal.SIGTERM, _sigterm)
+    sys.exit(main())
+
+
+if __name__ == "__main__":
+    entry()

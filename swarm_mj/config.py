@@ -1,0 +1,507 @@
+"""Scenario files: frozen dataclasses loaded strictly from YAML.
+
+Pure python + numpy; imports neither mujoco nor rerun. Every field documents its unit. Unknown keys,
+wrong types and out-of-range values raise :class:`ScenarioError`, whose one-line message names the
+file, the dotted key (with its line where the YAML parser knows it), the value and what is allowed.
+The ``scenarios/`` folder is the registry: a scenario's name is its file stem.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import difflib
+import math
+import typing
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal
+
+import yaml
+
+from swarm_mj import regions
+from swarm_mj.controller import ControllerParams
+from swarm_mj.plant import DISTURBANCE_MODELS, DYNAMICS_MODELS
+
+Dynamics = Literal["contact", "ideal"]
+Solver = Literal["CG", "Newton", "PGS"]
+ShapeKind = Literal["circle", "ellipse", "ring"]
+
+
+class ScenarioError(ValueError):
+    """A scenario file or value is invalid; the message is one line meant for the user."""
+
+
+@dataclass(frozen=True)
+class RobotsConfig:
+    """The robots: identical planar point masses with a spherical body.
+
+    Attributes:
+        count: Number of robots N.
+        radius: Body radius, m (contact distance between two robots is twice this).
+        mass: Mass, kg.
+        force_limit: Actuator force limit per axis, N (the motor's ctrlrange is +-force_limit).
+    """
+
+    count: int = 100
+    radius: float = 0.2
+    mass: float = 1.0
+    force_limit: float = 30.0
+
+
+@dataclass(frozen=True)
+class InitialConfig:
+    """Random initial state, drawn from the scenario's seed.
+
+    Attributes:
+        center: Centre of the start area, m (world frame).
+        size: Side lengths of the rectangular start area, m.
+        speed_max: Each velocity component is uniform in [-speed_max, speed_max], m/s.
+        min_separation: Minimum distance between robot centres at the start, m (rejection sampling).
+    """
+
+    center: tuple[float, float] = (0.0, 0.0)
+    size: tuple[float, float] = (40.0, 40.0)
+    speed_max: float = 4.0
+    min_separation: float = 0.6
+
+
+@dataclass(frozen=True)
+class ReferenceConfig:
+    """The reference point p_r of eq. (4): p_r(t) = p0 + v0 t + a t^2 / 2.
+
+    Attributes:
+        position: p_r(0), m.
+        velocity: v_r(0), m/s.
+        acceleration: a_r (constant), m/s^2.
+    """
+
+    position: tuple[float, float] = (0.0, 0.0)
+    velocity: tuple[float, float] = (5.0, 0.0)
+    acceleration: tuple[float, float] = (0.0, 0.0)
+
+
+@dataclass(frozen=True)
+class RegionConfig:
+    """One entry of the region schedule.
+
+    Attributes:
+        start: Time from which this shape holds, s.
+        shape: ``circle`` (radius), ``ellipse`` (radii, angle) or ``ring`` (inner, outer).
+        radius: Circle radius, m.
+        radii: Ellipse radii along the region's x and y axes, m.
+        angle: Ellipse rotation from the world x axis, degrees.
+        inner: Ring inner radius, m.
+        outer: Ring outer radius, m.
+        blend: Duration of the smooth transition from the previous shape, s (0: a jump).
+    """
+
+    start: float = 0.0
+    shape: ShapeKind = "circle"
+    radius: float = 0.0
+    radii: tuple[float, float] = (0.0, 0.0)
+    angle: float = 0.0
+    inner: float = 0.0
+    outer: float = 0.0
+    blend: float = 0.0
+
+    def to_shape(self) -> regions.Shape:
+        if self.shape == "circle":
+            return regions.circle(self.radius)
+        if self.shape == "ellipse":
+            return regions.ellipse(self.radii[0], self.radii[1], math.radians(self.angle))
+        return regions.ring(self.inner, self.outer)
+
+
+@dataclass(frozen=True)
+class WallConfig:
+    """A static box wall.
+
+    Attributes:
+        center: Centre, m.
+        size: Full side lengths along x and y, m.
+    """
+
+    center: tuple[float, float] = (0.0, 0.0)
+    size: tuple[float, float] = (1.0, 1.0)
+
+
+@dataclass(frozen=True)
+class ModelChoice:
+    """A named model of the plant with parameters (no expressions are evaluated).
+
+    Attributes:
+        model: Model name (see :mod:`swarm_mj.plant`).
+        params: Parameters overriding the model's defaults.
+    """
+
+    model: str = "paper"
+    params: dict[str, float] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class PlantConfig:
+    """The unknown part of eq. (2): forces the simulator applies and the controller never sees.
+
+    Attributes:
+        dynamics: f_i(v); default: the paper's §4 polynomial.
+        disturbance: w_i(t); default: the paper's §4 trigonometric disturbance.
+    """
+
+    dynamics: ModelChoice = ModelChoice()
+    disturbance: ModelChoice = ModelChoice()
+
+
+@dataclass(frozen=True)
+class SimulationConfig:
+    """Time stepping and physics options.
+
+    Attributes:
+        timestep: Physics time step, s.
+        control_period: Time between controller updates, s (a whole multiple of timestep).
+        duration: Simulated time, s.
+        dynamics: ``contact`` (robot-robot and robot-wall contacts) or ``ideal`` (contacts off).
+        solver: MuJoCo constraint solver.
+        speed_limit: A robot faster than this is treated as a diverged run, m/s.
+    """
+
+    timestep: float = 0.002
+    control_period: float = 0.01
+    duration: float = 31.0
+    dynamics: Dynamics = "contact"
+    solver: Solver = "CG"
+    speed_limit: float = 100.0
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A whole scenario file.
+
+    Attributes:
+        name: Scenario name (defaults to the file stem).
+        description: Free text.
+        seed: Seed of the initial state and of the disturbance factors tau_i.
+        robots: The robots.
+        initial: Random initial state.
+        reference: Reference point.
+        regions: Region schedule; the first entry must start at 0.
+        walls: Static walls.
+        controller: Control law gains and design choices.
+        plant: Unknown dynamics and disturbance.
+        simulation: Time stepping and physics.
+        expect: Checks, e.g. ``inside_fraction >= 0.95 at t=10`` (see :mod:`swarm_mj.expectations`).
+    """
+
+    name: str = ""
+    description: str = ""
+    seed: int = 0
+    robots: RobotsConfig = RobotsConfig()
+    initial: InitialConfig = InitialConfig()
+    reference: ReferenceConfig = ReferenceConfig()
+    regions: tuple[RegionConfig, ...] = (RegionConfig(shape="circle", radius=10.0),)
+    walls: tuple[WallConfig, ...] = ()
+    controller: ControllerParams = ControllerParams()
+    plant: PlantConfig = PlantConfig()
+    simulation: SimulationConfig = SimulationConfig()
+    expect: tuple[str, ...] = ()
+    source: str = field(default="", compare=False)
+    """The YAML text this scenario was loaded from (recorded in summaries)."""
+
+    def schedule(self) -> regions.RegionSchedule:
+        return regions.RegionSchedule(
+            tuple(
+                regions.ScheduleEntry(start=r.start, shape=r.to_shape(), blend=r.blend)
+                for r in self.regions
+            )
+        )
+
+
+# --- strict conversion --------------------------------------------------------------------------
+
+
+class _Located:
+    """Finds the line of a dotted key in the YAML text, for error messages."""
+
+    def __init__(self, text: str) -> None:
+        try:
+            self._root: yaml.Node | None = yaml.compose(text, Loader=yaml.SafeLoader)
+        except yaml.YAMLError:
+            self._root = None
+
+    def line(self, path: tuple[str | int, ...]) -> int | None:
+        node = self._root
+        line = None
+        for part in path:
+            if isinstance(node, yaml.MappingNode):
+                match = [(k, v) for k, v in node.value if getattr(k, "value", None) == part]
+                if not match:
+                    return line
+                key_node, node = match[0]
+                line = key_node.start_mark.line + 1
+            elif isinstance(node, yaml.SequenceNode) and isinstance(part, int):
+                if part >= len(node.value):
+                    return line
+                node = node.value[part]
+                line = node.start_mark.line + 1
+            else:
+                return line
+        return line
+
+
+class _Converter:
+    def __init__(self, file: str, located: _Located) -> None:
+        self.file = file
+        self.located = located
+
+    def fail(self, path: tuple[str | int, ...], message: str) -> ScenarioError:
+        dotted = ".".join(str(p) if isinstance(p, str) else f"[{p}]" for p in path).replace(".[", "[")
+        line = self.located.line(path) if path else None
+        where = f"{self.file}:{line}" if line else self.file
+        key = f" {dotted}:" if dotted else ""
+        return ScenarioError(f"{where}:{key} {message}")
+
+    def convert(self, tp: Any, value: Any, path: tuple[str | int, ...]) -> Any:
+        origin = typing.get_origin(tp)
+        if dataclasses.is_dataclass(tp):
+            return self.dataclass(tp, value, path)
+        if origin is Literal:
+            allowed = typing.get_args(tp)
+            if value not in allowed:
+                options = ", ".join(repr(a) for a in allowed)
+                return self._raise(path, f"{value!r} is not allowed; use one of {options}")
+            return value
+        if tp is bool:
+            if not isinstance(value, bool):
+                return self._raise(path, f"{value!r} is not a boolean; use true or false")
+            return value
+        if tp is int:
+            if isinstance(value, bool) or not isinstance(value, int):
+                return self._raise(path, f"{value!r} is not an integer")
+            return value
+        if tp is float:
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                return self._raise(path, f"{value!r} is not a number")
+            value = float(value)
+            if math.isnan(value):
+                return self._raise(path, "NaN is not allowed; give a number")
+            return value
+        if tp is str:
+            if not isinstance(value, str):
+                return self._raise(path, f"{value!r} is not a string")
+            return value
+        if origin is tuple:
+            args = typing.get_args(tp)
+            if not isinstance(value, list):
+                return self._raise(path, f"{value!r} is not a list")
+            if len(args) == 2 and args[1] is Ellipsis:
+                return tuple(self.convert(args[0], v, (*path, i)) for i, v in enumerate(value))
+            if len(value) != len(args):
+                return self._raise(path, f"{value!r} must be a list of {len(args)} values")
+            return tuple(self.convert(a, v, (*path, i)) for i, (a, v) in enumerate(zip(args, value, strict=True)))
+        if origin is dict:
+            if not isinstance(value, dict):
+                return self._raise(path, f"{value!r} is not a mapping")
+            _, vt = typing.get_args(tp)
+            return {str(k): self.convert(vt, v, (*path, str(k))) for k, v in value.items()}
+        raise TypeError(f"unsupported field type {tp!r}")  # a bug in this module, not user input
+
+    def _raise(self, path: tuple[str | int, ...], message: str) -> Any:
+        raise self.fail(path, message)
+
+    def dataclass(self, cls: Any, value: Any, path: tuple[str | int, ...]) -> Any:
+        if value is None:
+            value = {}
+        if not isinstance(value, dict):
+            kind = type(value).__name__
+            raise self.fail(path, f"expected a mapping of keys, got a {kind} ({value!r:.40})")
+        hints = typing.get_type_hints(cls)
+        names = [f.name for f in dataclasses.fields(cls) if f.init and f.name != "source"]
+        kwargs = {}
+        for key, raw in value.items():
+            if key not in names:
+                hint = difflib.get_close_matches(str(key), names, n=1)
+                suggestion = f"did you mean {hint[0]!r}? " if hint else ""
+                raise self.fail((*path, str(key)), f"unknown key; {suggestion}allowed: {', '.join(names)}")
+            kwargs[key] = self.convert(hints[key], raw, (*path, key))
+        return cls(**kwargs)
+
+
+def _require(cond: bool, conv: _Converter, path: tuple[str | int, ...], message: str) -> None:
+    if not cond:
+        raise conv.fail(path, message)
+
+
+def _validate(s: Scenario, conv: _Converter) -> None:
+    """Range and consistency checks that types alone cannot express."""
+    positive = [
+        (("robots", "count"), s.robots.count),
+        (("robots", "radius"), s.robots.radius),
+        (("robots", "mass"), s.robots.mass),
+        (("robots", "force_limit"), s.robots.force_limit),
+        (("simulation", "timestep"), s.simulation.timestep),
+        (("simulation", "control_period"), s.simulation.control_period),
+        (("simulation", "duration"), s.simulation.duration),
+        (("simulation", "speed_limit"), s.simulation.speed_limit),
+        (("controller", "detection_range"), s.controller.detection_range),
+        (("controller", "rbf_width"), s.controller.rbf_width),
+        (("controller", "min_distance"), s.controller.min_distance),
+    ]
+    for path, value in positive:
+        _require(value > 0 and math.isfinite(value), conv, path,
+                 f"{value!r} must be a positive finite number")
+    _require(s.controller.shape_accel_max > 0, conv, ("controller", "shape_accel_max"),
+             f"{s.controller.shape_accel_max!r} must be > 0 (.inf for no bound)")
+    for name in ("k_g", "k_v", "beta", "k_q", "gamma", "k_F", "apf_c"):
+        value = getattr(s.controller, name)
+        _require(value >= 0 and math.isfinite(value), conv, ("controller", name),
+                 f"{value!r} must be a finite number >= 0")
+    _require(len(s.controller.rbf_neighbor_levels) > 0, conv, ("controller", "rbf_neighbor_levels"),
+             "needs at least one level")
+    _require(len(s.controller.rbf_tracking_levels) > 0, conv, ("controller", "rbf_tracking_levels"),
+             "needs at least one level")
+    for name in ("speed_max", "min_separation"):
+        value = getattr(s.initial, name)
+        _require(value >= 0 and math.isfinite(value), conv, ("initial", name),
+                 f"{value!r} must be a finite number >= 0")
+    for k, v in enumerate(s.initial.size):
+        _require(v > 0 and math.isfinite(v), conv, ("initial", "size", k), f"{v!r} must be positive")
+    for section, obj in (("initial", s.initial), ("reference", s.reference)):
+        for f in dataclasses.fields(obj):
+            val = getattr(obj, f.name)
+            if isinstance(val, tuple):
+                for k, x in enumerate(val):
+                    _require(math.isfinite(x), conv, (section, f.name, k), f"{x!r} must be finite")
+
+    sim = s.simulation
+    ratio = sim.control_period / sim.timestep
+    _require(sim.timestep <= sim.control_period, conv, ("simulation", "timestep"),
+             f"{sim.timestep!r} must not exceed control_period ({sim.control_period!r})")
+    _require(abs(ratio - round(ratio)) < 1e-6, conv, ("simulation", "control_period"),
+             f"{sim.control_period!r} must be a whole multiple of timestep ({sim.timestep!r})")
+
+    # Region schedule.
+    _require(len(s.regions) > 0, conv, ("regions",), "needs at least one region")
+    _require(s.regions[0].start == 0.0, conv, ("regions", 0, "start"),
+             f"{s.regions[0].start!r}: the first region must start at 0")
+    for k, r in enumerate(s.regions):
+        base = ("regions", k)
+        if k > 0:
+            prev = s.regions[k - 1]
+            _require(r.start >= prev.start + prev.blend, conv, (*base, "start"),
+                     f"{r.start!r} must not be before the previous region's start + blend "
+                     f"({prev.start + prev.blend!r})")
+        _require(r.blend >= 0, conv, (*base, "blend"), f"{r.blend!r} must be >= 0")
+        _require(r.start <= sim.duration, conv, (*base, "start"),
+                 f"{r.start!r} is after the end of the run (simulation.duration {sim.duration!r})")
+        if r.shape == "circle":
+            _require(r.radius > 0, conv, (*base, "radius"), f"{r.radius!r} must be > 0 for a circle")
+        elif r.shape == "ellipse":
+            _require(min(r.radii) > 0, conv, (*base, "radii"), f"{list(r.radii)!r} must both be > 0")
+        else:
+            _require(0 < r.inner < r.outer, conv, (*base, "inner"),
+                     f"{r.inner!r} must satisfy 0 < inner < outer ({r.outer!r})")
+        # The region must hold the robots at their size (hexagonal packing of their discs).
+        area = r.to_shape().area
+        need = s.robots.count * 2.0 * math.sqrt(3.0) * s.robots.radius**2
+        _require(area >= need, conv, (*base, "shape"),
+                 f"region of {area:.3g} m^2 cannot hold {s.robots.count} robots of radius "
+                 f"{s.robots.radius} m (needs at least {need:.3g} m^2)")
+
+    # Start area must hold the robots at the required separation.
+    sep = max(s.initial.min_separation, 2.0 * s.robots.radius)
+    start_area = s.initial.size[0] * s.initial.size[1]
+    # A random sequential packing jams near 55% coverage; refuse beyond 40%.
+    disc_cover = s.robots.count * math.pi * (sep / 2.0) ** 2
+    _require(disc_cover <= 0.4 * start_area, conv, ("initial", "size"),
+             f"{list(s.initial.size)!r} m is too small for {s.robots.count} robots at "
+             f"{sep} m separation (need at least {disc_cover / 0.4:.3g} m^2)")
+
+    models = (("dynamics", DYNAMICS_MODELS), ("disturbance", DISTURBANCE_MODELS))
+    for part, registry in models:
+        choice: ModelChoice = getattr(s.plant, part)
+        _require(choice.model in registry, conv, ("plant", part, "model"),
+                 f"{choice.model!r} is unknown; use one of {', '.join(sorted(registry))}")
+        defaults = registry[choice.model][1]
+        for key, val in choice.params.items():
+            _require(key in defaults, conv, ("plant", part, "params", key),
+                     f"unknown parameter of {choice.model!r}; allowed: {', '.join(defaults) or 'none'}")
+            _require(math.isfinite(val), conv, ("plant", part, "params", key), f"{val!r} must be finite")
+
+    # Walls must not overlap the start area (robots would start inside them).
+    cx, cy = s.initial.center
+    hx, hy = s.initial.size[0] / 2, s.initial.size[1] / 2
+    for k, w in enumerate(s.walls):
+        _require(min(w.size) > 0, conv, ("walls", k, "size"), f"{list(w.size)!r} must be > 0")
+        overlap_x = abs(w.center[0] - cx) < hx + w.size[0] / 2 + s.robots.radius
+        overlap_y = abs(w.center[1] - cy) < hy + w.size[1] / 2 + s.robots.radius
+        _require(not (overlap_x and overlap_y), conv, ("walls", k, "center"),
+                 f"{list(w.center)!r}: the wall overlaps the start area")
+
+    from swarm_mj.expectations import parse_expectation  # local: expectations imports config types
+
+    for k, text in enumerate(s.expect):
+        try:
+            check = parse_expectation(text)
+        except ValueError as err:
+            raise conv.fail(("expect", k), str(err)) from None
+        _require(check.time is None or check.time <= sim.duration + 1e-9, conv, ("expect", k),
+                 f"{text!r}: t={check.time} is after the end of the run ({sim.duration} s)")
+
+
+def parse_scenario(text: str, file: str = "<string>") -> Scenario:
+    """Parse and validate scenario YAML text. Raises :class:`ScenarioError`."""
+    located = _Located(text)
+    conv = _Converter(file, located)
+    try:
+        doc = yaml.safe_load(text)
+    except yaml.YAMLError as err:
+        mark = getattr(err, "problem_mark", None)
+        where = f"{file}:{mark.line + 1}" if mark else file
+        problem = getattr(err, "problem", None) or str(err).splitlines()[0]
+        raise ScenarioError(f"{where}: not valid YAML: {problem}") from None
+    if doc is None:
+        raise ScenarioError(f"{file}: the file is empty; a scenario is a YAML mapping of sections")
+    if not isinstance(doc, dict):
+        raise ScenarioError(f"{file}: expected a YAML mapping of sections, got a {type(doc).__name__}")
+    scenario = conv.dataclass(Scenario, doc, ())
+    if not scenario.name:
+        scenario = dataclasses.replace(scenario, name=Path(file).stem)
+    _validate(scenario, conv)
+    return dataclasses.replace(scenario, source=text)
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Load a scenario from a YAML file. Raises :class:`ScenarioError` with a one-line message."""
+    path = Path(path)
+    if not path.exists():
+        raise ScenarioError(f"{path}: no such file")
+    if path.is_dir():
+        raise ScenarioError(f"{path}: is a directory, not a scenario file")
+    try:
+        raw = path.read_bytes()
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError:
+        raise ScenarioError(f"{path}: not a text file (it is not valid UTF-8)") from None
+    except OSError as err:
+        raise ScenarioError(f"{path}: cannot be read: {err.strerror}") from None
+    if "\x00" in text:
+        raise ScenarioError(f"{path}: not a text file (it holds NUL bytes)")
+    return parse_scenario(text, str(path))
+
+
+SCENARIO_DIR = Path(__file__).resolve().parent.parent / "scenarios"
+
+
+def scenario_path(name_or_path: str) -> Path:
+    """A path as given, or the shipped scenario of that name (``narrow_space``)."""
+    p = Path(name_or_path)
+    if p.suffix in (".yaml", ".yml") or p.exists() or "/" in name_or_path:
+        return p
+    candidate = SCENARIO_DIR / f"{name_or_path}.yaml"
+    if candidate.exists():
+        return candidate
+    names = sorted(x.stem for x in SCENARIO_DIR.glob("*.yaml"))
+    raise ScenarioError(
+        f"{name_or_path}: no such scenario file or shipped scenario; shipped: {', '.join(names)}"
+    )
+
+

@@ -1,0 +1,126 @@
+"""Expectations of a scenario: checks such as ``inside_fraction >= 0.95 at t=10``.
+
+Pure python + numpy. Grammar (one check per string)::
+
+    METRIC OP NUMBER [at t=T | after t=T | always | at end]
+
+OP is one of ``>=``, ``>``, ``<=``, ``<``, ``==``. Without a time the check applies ``always``.
+``at t=T`` uses the metric sample nearest to T; ``after t=T`` every sample with t >= T.
+"""
+
+from __future__ import annotations
+
+import operator
+import re
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+from numpy.typing import NDArray
+
+METRICS: dict[str, str] = {
+    "inside_fraction": "fraction of live robots inside the region (5% tolerance)",
+    "max_violation": "largest distance of a live robot outside the region, m",
+    "min_distance": "smallest distance between two live robot centres, m",
+    "robot_robot_contacts": "number of robot-robot contacts",
+    "robot_wall_contacts": "number of robot-wall contacts",
+    "wall_penetrations": "number of robots whose body overlaps a wall (ideal: passed into it)",
+    "mean_speed_error": "mean of |v_i - v_r| over live robots, m/s",
+    "consensus_error": "RMS over live robots of |e_is| (eq. 15), m/s",
+    "weight_norm": "Frobenius norm of all RBF weights, ||Phi_hat||",
+    "estimation_error": "RMS over live robots of |Phi_hat^T phi - f_i|, m/s^2",
+}
+
+_OPS: dict[str, Callable[[NDArray[np.float64], float], NDArray[np.bool_]]] = {
+    ">=": operator.ge,
+    ">": operator.gt,
+    "<=": operator.le,
+    "<": operator.lt,
+    "==": operator.eq,
+}
+
+_PATTERN = re.compile(
+    r"^\s*(?P<metric>[a-z_]+)\s*(?P<op>>=|<=|==|>|<)\s*(?P<value>[-+0-9.eE]+)\s*"
+    r"(?:(?P<when>at|after)\s+t\s*=\s*(?P<time>[-+0-9.eE]+)|(?P<always>always)|(?P<end>at\s+end))?\s*$"
+)
+
+
+@dataclass(frozen=True)
+class Expectation:
+    """A parsed check."""
+
+    text: str
+    metric: str
+    op: str
+    value: float
+    mode: Literal["at", "after", "always", "end"]
+    time: float | None
+
+
+@dataclass(frozen=True)
+class CheckResult:
+    """The outcome of one check: ``observed`` is the worst value over the checked samples."""
+
+    expectation: Expectation
+    passed: bool
+    observed: float | None
+    observed_time: float | None
+
+
+def parse_expectation(text: str) -> Expectation:
+    """Parse one check; raises ValueError with a message saying what is allowed."""
+    m = _PATTERN.match(text) if isinstance(text, str) else None
+    if not m:
+        raise ValueError(
+            f"{text!r} is not a check; write 'METRIC OP NUMBER [at t=T | after t=T | always | at end]'"
+        )
+    metric = m["metric"]
+    if metric not in METRICS:
+        raise ValueError(f"{metric!r} is not a metric; use one of {', '.join(METRICS)}")
+    try:
+        value = float(m["value"])
+        time = float(m["time"]) if m["time"] is not None else None
+    except ValueError:
+        raise ValueError(f"{text!r}: the number cannot be read") from None
+    if m["when"]:
+        mode: Literal["at", "after", "always", "end"] = "at" if m["when"] == "at" else "after"
+    elif m["end"]:
+        mode = "end"
+    else:
+        mode = "always"
+    if time is not None and time < 0:
+        raise ValueError(f"{text!r}: t must be >= 0")
+    return Expectation(text=text.strip(), metric=metric, op=m["op"], value=value, mode=mode, time=time)
+
+
+def evaluate(
+    exp: Expectation, times: NDArray[np.float64], series: Mapping[str, NDArray[np.float64]]
+) -> CheckResult:
+    """Evaluate a check on the metric time series (sampled at ``times``)."""
+    values = series[exp.metric]
+    if len(times) == 0:
+        return CheckResult(exp, False, None, None)
+    if exp.mode == "at":
+        assert exp.time is not None
+        k = int(np.argmin(np.abs(times - exp.time)))
+        if abs(times[k] - exp.time) > 0.5 * (times[1] - times[0] if len(times) > 1 else 1.0) + 1e-9:
+            return CheckResult(exp, False, None, None)  # the run ended before t
+        idx = np.array([k])
+    elif exp.mode == "after":
+        idx = np.flatnonzero(times >= exp.time - 1e-9)
+        if len(idx) == 0:
+            return CheckResult(exp, False, None, None)
+    elif exp.mode == "end":
+        idx = np.array([len(times) - 1])
+    else:
+        idx = np.arange(len(times))
+    ok = _OPS[exp.op](values[idx], exp.value)
+    if exp.op in (">=", ">"):
+        worst = idx[int(np.argmin(values[idx]))]
+    elif exp.op in ("<=", "<"):
+        worst = idx[int(np.argmax(values[idx]))]
+    else:
+        bad = idx[~ok]
+        worst = bad[0] if len(bad) else idx[0]
+    return CheckResult(exp, bool(np.all(ok)), float(values[worst]), float(times[worst]))

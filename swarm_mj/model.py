@@ -1,0 +1,136 @@
+"""The MuJoCo model of a scenario, built only through ``mujoco.MjSpec``.
+
+Robots are planar point masses: a body at the world origin with two world-aligned slide joints
+(so qpos is (x, y) and qvel is (v_x, v_y)), a sphere geom and one motor per axis whose ctrlrange is
+the actuator force limit. Walls are boxes on static bodies of their own (geoms of the world body
+would be paired with every robot each step). No gravity; the plane is not modelled because motion
+is planar by construction.
+
+Names are systematic: ``robot{i}`` (body), ``robot{i}/x`` and ``robot{i}/y`` (joints),
+``robot{i}/body`` (geom), ``robot{i}/ux`` and ``robot{i}/uy`` (actuators), ``wall{k}`` and
+``wall{k}/box``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import mujoco
+import numpy as np
+from numpy.typing import NDArray
+
+from swarm_mj.config import Scenario
+from swarm_mj.initial import sample_initial_state
+
+WALL_HALF_HEIGHT = 0.5  # m; walls are boxes tall enough to meet the robots' spheres at z = 0
+ROBOT_RGBA = (0.85, 0.25, 0.2, 1.0)
+WALL_RGBA = (0.45, 0.45, 0.5, 1.0)
+_SOLVERS = {"CG": mujoco.mjtSolver.mjSOL_CG, "Newton": mujoco.mjtSolver.mjSOL_NEWTON,
+            "PGS": mujoco.mjtSolver.mjSOL_PGS}
+
+
+def build_spec(scenario: Scenario) -> mujoco.MjSpec:
+    """Build the model of a scenario. Pure: the same scenario gives the same spec."""
+    spec = mujoco.MjSpec()
+    spec.modelname = scenario.name or "swarm"
+    spec.option.gravity = [0.0, 0.0, 0.0]
+    spec.option.timestep = scenario.simulation.timestep
+    spec.option.solver = _SOLVERS[scenario.simulation.solver]
+    spec.option.integrator = mujoco.mjtIntegrator.mjINT_EULER
+    r = scenario.robots
+    # The largest force the plant may need is bounded by the speed limit; keep the viewer scaled.
+    spec.stat.extent = float(max(scenario.initial.size) * 2)
+
+    for i in range(r.count):
+        body = spec.worldbody.add_body(name=f"robot{i}")
+        body.add_joint(name=f"robot{i}/x", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[1, 0, 0])
+        body.add_joint(name=f"robot{i}/y", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 1, 0])
+        body.add_geom(
+            name=f"robot{i}/body",
+            type=mujoco.mjtGeom.mjGEOM_SPHERE,
+            size=[r.radius, 0, 0],
+            mass=r.mass,
+            condim=1,  # frictionless contacts: the paper's robots have no friction model
+            rgba=list(ROBOT_RGBA),
+        )
+        for axis in ("x", "y"):
+            act = spec.add_actuator(name=f"robot{i}/u{axis}", target=f"robot{i}/{axis}",
+                                    trntype=mujoco.mjtTrn.mjTRN_JOINT)
+            act.set_to_motor()
+            act.ctrlrange = [-r.force_limit, r.force_limit]
+            act.ctrllimited = mujoco.mjtLimited.mjLIMITED_TRUE
+
+    for k, w in enumerate(scenario.walls):
+        body = spec.worldbody.add_body(name=f"wall{k}", pos=[w.center[0], w.center[1], 0.0])
+        body.add_geom(
+            name=f"wall{k}/box",
+            type=mujoco.mjtGeom.mjGEOM_BOX,
+            size=[w.size[0] / 2, w.size[1] / 2, WALL_HALF_HEIGHT],
+            condim=1,
+            rgba=list(WALL_RGBA),
+        )
+
+    # The seed's start state as a keyframe, so the file opens in MuJoCo's viewer as the run starts.
+    start = sample_initial_state(scenario)
+    spec.add_key(name="start", qpos=start.positions.ravel().tolist(),
+                 qvel=start.velocities.ravel().tolist())
+    return spec
+
+
+@dataclass(frozen=True)
+class ModelIndex:
+    """Index arrays into MjModel/MjData, looked up once after compiling.
+
+    Attributes:
+        qpos: (N, 2) qpos addresses of robot i's x and y joints.
+        dof: (N, 2) dof addresses (qvel, qfrc_applied).
+        ctrl: (N, 2) actuator ids.
+        robot_geom: (N,) geom ids of the robots' bodies.
+        wall_geom: (W,) geom ids of the walls.
+        geom_robot: (ngeom,) robot index of each geom, -1 for walls.
+    """
+
+    qpos: NDArray[np.int64]
+    dof: NDArray[np.int64]
+    ctrl: NDArray[np.int64]
+    robot_geom: NDArray[np.int64]
+    wall_geom: NDArray[np.int64]
+    geom_robot: NDArray[np.int64]
+
+
+def index_model(model: mujoco.MjModel, n_robots: int, n_walls: int) -> ModelIndex:
+    def jid(name: str) -> int:
+        return mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, name)
+
+    joints = np.array([[jid(f"robot{i}/x"), jid(f"robot{i}/y")] for i in range(n_robots)])
+    ctrl = np.array([[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, f"robot{i}/u{a}")
+                      for a in ("x", "y")] for i in range(n_robots)])
+    robot_geom = np.array([mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, f"robot{i}/body")
+                           for i in range(n_robots)], dtype=np.int64)
+    wall_geom = np.array([mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, f"wall{k}/box")
+                          for k in range(n_walls)], dtype=np.int64)
+    geom_robot = np.full(model.ngeom, -1, dtype=np.int64)
+    geom_robot[robot_geom] = np.arange(n_robots)
+    return ModelIndex(
+        qpos=model.jnt_qposadr[joints].astype(np.int64),
+        dof=model.jnt_dofadr[joints].astype(np.int64),
+        ctrl=ctrl.astype(np.int64),
+        robot_geom=robot_geom,
+        wall_geom=wall_geom,
+        geom_robot=geom_robot,
+    )
+
+
+def model_xml(scenario: Scenario) -> str:
+    """The MJCF text of a scenario's model, as written to ``models/``."""
+    return build_spec(scenario).to_xml()
+
+
+def write_model(scenario: Scenario, path: str | Path) -> Path:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(model_xml(scenario))
+    tmp.replace(path)
+    return path

@@ -1,0 +1,113 @@
+"""The plant's unknown dynamics f_i(v) and disturbance w_i(t) of eq. (2).
+
+Pure numpy. The simulator applies these as forces; the controller never sees them. Models are named
+(no expression evaluation of scenario text): a scenario picks one by name and sets its parameters.
+
+Both return accelerations in m/s^2 (eq. 2 is written per unit mass); the step loop multiplies by the
+robot's mass to get the force it writes into MuJoCo.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+
+import numpy as np
+from numpy.typing import NDArray
+
+FloatArray = NDArray[np.float64]
+
+
+def paper_dynamics(v: FloatArray, coeffs: Mapping[str, float]) -> FloatArray:
+    """The paper's §4 unknown dynamics, generalised by coefficients (defaults are the paper's):
+
+    f_i = [c_xx v_x^2 + c_yyy v_y^3,  c_x v_x + c_xxyy v_x^2 v_y^2]
+
+    Args:
+        v: Velocities (N, 2), m/s.
+        coeffs: ``c_xx`` (0.02), ``c_yyy`` (0.1), ``c_x`` (0.01), ``c_xxyy`` (0.03).
+
+    Returns:
+        (N, 2) accelerations, m/s^2.
+    """
+    vx, vy = v[:, 0], v[:, 1]
+    fx = coeffs["c_xx"] * vx**2 + coeffs["c_yyy"] * vy**3
+    fy = coeffs["c_x"] * vx + coeffs["c_xxyy"] * vx**2 * vy**2
+    return np.stack([fx, fy], axis=1)
+
+
+def linear_drag(v: FloatArray, coeffs: Mapping[str, float]) -> FloatArray:
+    """Linear drag f_i = -c v (``c`` in 1/s)."""
+    return -coeffs["c"] * v
+
+
+def no_dynamics(v: FloatArray, coeffs: Mapping[str, float]) -> FloatArray:
+    """f_i = 0: the plant is a pure double integrator."""
+    return np.zeros_like(v)
+
+
+DynamicsFn = Callable[[FloatArray, Mapping[str, float]], FloatArray]
+DYNAMICS_MODELS: dict[str, tuple[DynamicsFn, dict[str, float]]] = {
+    "paper": (paper_dynamics, {"c_xx": 0.02, "c_yyy": 0.1, "c_x": 0.01, "c_xxyy": 0.03}),
+    "linear_drag": (linear_drag, {"c": 0.1}),
+    "none": (no_dynamics, {}),
+}
+
+
+def paper_disturbance(t: float, tau: FloatArray, coeffs: Mapping[str, float]) -> FloatArray:
+    """The paper's §4 disturbance, scaled by ``amplitude`` (1.0 = the paper's):
+
+    w_i(t) = tau_i [0.1 cos(5t) sin(6t) + 0.2 sin(9t),  0.1 cos(3t) sin(6t) + 0.2 cos(8t)^2]
+
+    Args:
+        t: Time, s.
+        tau: Per-robot random factor in [0, 1), (N,).
+        coeffs: ``amplitude``.
+
+    Returns:
+        (N, 2) accelerations, m/s^2.
+    """
+    wx = 0.1 * np.cos(5 * t) * np.sin(6 * t) + 0.2 * np.sin(9 * t)
+    wy = 0.1 * np.cos(3 * t) * np.sin(6 * t) + 0.2 * np.cos(8 * t) ** 2
+    return coeffs["amplitude"] * tau[:, None] * np.array([wx, wy])[None, :]
+
+
+def no_disturbance(t: float, tau: FloatArray, coeffs: Mapping[str, float]) -> FloatArray:
+    """w_i = 0."""
+    return np.zeros((len(tau), 2))
+
+
+DISTURBANCE_MODELS: dict[
+    str, tuple[Callable[[float, FloatArray, Mapping[str, float]], FloatArray], dict[str, float]]
+] = {
+    "paper": (paper_disturbance, {"amplitude": 1.0}),
+    "none": (no_disturbance, {}),
+}
+
+
+class Plant:
+    """The unknown part of eq. (2) for one run: f_i(v) + w_i(t), as accelerations."""
+
+    def __init__(
+        self,
+        dynamics: str,
+        dynamics_params: Mapping[str, float],
+        disturbance: str,
+        disturbance_params: Mapping[str, float],
+        tau: FloatArray,
+    ) -> None:
+        self._f, f_defaults = DYNAMICS_MODELS[dynamics]
+        self._w, w_defaults = DISTURBANCE_MODELS[disturbance]
+        self._f_params = {**f_defaults, **dynamics_params}
+        self._w_params = {**w_defaults, **disturbance_params}
+        self.tau = tau  # (N,)
+
+    def f(self, v: FloatArray) -> FloatArray:
+        """Unknown dynamics f_i(v), (N, 2), m/s^2."""
+        return self._f(v, self._f_params)
+
+    def w(self, t: float) -> FloatArray:
+        """Disturbance w_i(t), (N, 2), m/s^2."""
+        return self._w(t, self.tau, self._w_params)
+
+    def accel(self, t: float, v: FloatArray) -> FloatArray:
+        return self._f(v, self._f_params) + self._w(t, self.tau, self._w_params)
