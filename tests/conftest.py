@@ -1,0 +1,27 @@
+from __future__ import annotations
+
+import textwrap
+
+import pytest
+
+from swarm_mj import parse_scenario
+
+# A tiny scenario for fast tests: few robots, gentle speeds, no walls.
+SMALL = """
+robots: {count: 6, radius: 0.2, mass: 1.5, force_limit: 30.0}
+initial: {center: [0.0, 0.0], size: [12.0, 12.0], speed_max: 1.0, min_separation: 2.0}
+reference: {position: [0.0, 0.0], velocity: [1.0, 0.0]}
+regions:
+  - {start: 0.0, shape: circle, radius: 3.0}
+simulation: {timestep: 0.002, control_period: 0.01, duration: 1.0, dynamics: ideal}
+"""
+
+
+@pytest.fixture
+def small_text() -> str:
+    return textwrap.dedent(SMALL)
+
+
+@pytest.fixture
+def small(small_text: str):
+    return parse_scenario(small_text, "small.yaml")

@@ -1,0 +1,126 @@
+"""The control law on a few robots, without MuJoCo."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from swarm_mj import controller as ctl
+from swarm_mj import regions
+
+PARAMS = ctl.ControllerParams()
+CIRCLE = regions.circle(5.0)
+
+
+def _obs(p, v, shape=CIRCLE, v_r=(0.0, 0.0), active=None):
+    p = np.asarray(p, dtype=float)
+    return ctl.Observation(p, np.asarray(v, dtype=float), np.zeros(2), np.asarray(v_r, dtype=float),
+                           shape, np.ones(len(p), bool) if active is None else np.asarray(active))
+
+
+def _step(params, obs, state=None):
+    centres = ctl.rbf_centres(params)
+    state = state or ctl.initial_state(params, len(obs.positions))
+    return ctl.step(params, centres, state, obs, 0.01)
+
+
+def test_robot_at_rest_inside_alone_gets_no_control():
+    out, _ = _step(PARAMS, _obs([[1.0, 1.0]], [[0.0, 0.0]]))
+    np.testing.assert_array_equal(out.u, 0.0)
+
+
+def test_robot_outside_is_pulled_toward_the_region_with_bounded_shape_force():
+    far = [[0.0, 40.0]]
+    out, _ = _step(PARAMS, _obs(far, [[0.0, 0.0]]))
+    assert out.u[0, 0] == 0.0 and out.u[0, 1] < 0.0
+    assert np.linalg.norm(out.u[0]) <= PARAMS.shape_accel_max + 1e-12
+    unbounded = replace(PARAMS, shape_accel_max=np.inf)
+    out2, _ = _step(unbounded, _obs(far, [[0.0, 0.0]]))
+    # eq. (6)-(7) with unit-gradient scaling: k_g (d^2 - r^2)/(2r) * d / r
+    assert out2.u[0, 1] == -PARAMS.k_g * (40.0**2 - 25.0) / 10.0 * 40.0 / 5.0
+
+
+def test_apf_repels_symmetrically_within_detection_range_only():
+    d = PARAMS.detection_range
+    near = _step(PARAMS, _obs([[0.0, 0.0], [0.8 * d, 0.0]], [[0.0, 0.0], [0.0, 0.0]]))[0]
+    assert near.u[0, 0] < 0 < near.u[1, 0]
+    np.testing.assert_allclose(near.u.sum(axis=0), 0.0, atol=1e-12)  # equal and opposite
+    # eq. (9)-(12): |u| = 2 k_q c / r^3
+    r = 0.8 * d
+    assert np.isclose(abs(near.u[1, 0]), 2 * PARAMS.k_q * PARAMS.apf_c / r**3)
+    apart = _step(PARAMS, _obs([[0.0, 0.0], [1.01 * d, 0.0]], [[0.0, 0.0], [0.0, 0.0]]))[0]
+    np.testing.assert_array_equal(apart.u, 0.0)
+
+
+def test_velocity_consensus_error_matches_eq_13_to_15():
+    p = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [4.0, 4.0]]
+    v = [[1.0, 0.0], [0.0, 2.0], [-1.0, 0.5], [3.0, 3.0]]
+    v_r = np.array([0.5, 0.5])
+    out, _ = _step(PARAMS, _obs(p, v, v_r=v_r))
+    va = np.asarray(v)
+    expected = np.zeros((4, 2))
+    neighbours = {0: [1, 2], 1: [0, 2], 2: [0, 1], 3: []}  # 1-2 are 1.41 m apart, within 1.5 m
+    for i, js in neighbours.items():
+        expected[i] = sum((va[i] - va[j] for j in js), np.zeros(2)) + PARAMS.beta * (va[i] - v_r)
+    np.testing.assert_allclose(out.e_s, expected)
+    assert out.degree.tolist() == [2, 2, 2, 0]
+
+
+def test_permuting_robots_permutes_the_output():
+    rng = np.random.default_rng(0)
+    p = rng.uniform(-6, 6, (30, 2))
+    v = rng.uniform(-2, 2, (30, 2))
+    state = ctl.ControllerState(rng.normal(size=(30, len(ctl.rbf_centres(PARAMS)), 2)))
+    out, new = _step(PARAMS, _obs(p, v), state)
+    perm = rng.permutation(30)
+    out_p, new_p = _step(PARAMS, _obs(p[perm], v[perm]), ctl.ControllerState(state.weights[perm]))
+    np.testing.assert_allclose(out_p.u, out.u[perm], atol=1e-12)
+    np.testing.assert_allclose(new_p.weights, new.weights[perm], atol=1e-12)
+
+
+def test_adaptive_law_eq_21_one_euler_step():
+    params = PARAMS
+    obs = _obs([[7.0, 0.0]], [[2.0, -1.0]])
+    centres = ctl.rbf_centres(params)
+    w0 = np.random.default_rng(5).normal(size=(1, len(centres), 2))
+    out, new = ctl.step(params, centres, ctl.ControllerState(w0), obs, 0.01)
+    mu = np.concatenate([np.zeros(2), obs.velocities[0]])  # no neighbours: e_iv = 0
+    phi = np.exp(-np.sum((mu - centres) ** 2, axis=1) / params.rbf_width**2)
+    e_s = params.beta * obs.velocities[0]
+    expected = w0[0] + 0.01 * params.gamma * (np.outer(phi, e_s) * params.beta - params.k_F * w0[0])
+    np.testing.assert_allclose(new.weights[0], expected, rtol=1e-12)
+    np.testing.assert_allclose(out.f_hat[0], phi @ w0[0], rtol=1e-12)
+
+
+def test_weights_stay_bounded_under_bounded_inputs():
+    # With leakage k_F the weights converge to phi e_s (d + beta) / k_F: bounded by the inputs.
+    rng = np.random.default_rng(6)
+    params = PARAMS
+    centres = ctl.rbf_centres(params)
+    state = ctl.initial_state(params, 10)
+    bound = 0.0
+    for _ in range(3000):
+        p = rng.uniform(-3, 3, (10, 2))
+        v = rng.uniform(-3, 3, (10, 2))
+        out, state = ctl.step(params, centres, state, _obs(p, v), 0.01)
+        e_bound = np.max(np.linalg.norm(out.e_s, axis=1) * (out.degree + params.beta))
+        bound = max(bound, e_bound / params.k_F)
+    per_weight = np.abs(state.weights).max()
+    assert np.isfinite(per_weight) and per_weight <= bound
+
+
+def test_network_off_freezes_weights_and_drops_the_estimate():
+    params = replace(PARAMS, network=False)
+    obs = _obs([[7.0, 0.0]], [[2.0, -1.0]])
+    w0 = np.ones((1, len(ctl.rbf_centres(params)), 2))
+    out, new = _step(params, obs, ctl.ControllerState(w0))
+    np.testing.assert_array_equal(new.weights, w0)
+    np.testing.assert_array_equal(out.f_hat, 0.0)
+
+
+def test_inactive_robots_are_neither_controlled_nor_sensed():
+    p = [[0.0, 0.0], [0.5, 0.0]]
+    out, _ = _step(PARAMS, _obs(p, [[0.0, 0.0], [0.0, 0.0]], active=[True, False]))
+    np.testing.assert_array_equal(out.u, 0.0)
+    assert out.degree.tolist() == [0, 0]

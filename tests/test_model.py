@@ -1,0 +1,67 @@
+from __future__ import annotations
+
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pytest
+
+from swarm_mj import load_scenario, parse_scenario
+from swarm_mj.model import build_spec, index_model, model_xml
+
+ROOT = Path(__file__).resolve().parent.parent
+SHIPPED = sorted((ROOT / "scenarios").glob("*.yaml"))
+
+WALLED = """
+robots: {count: 3, radius: 0.25, mass: 2.0, force_limit: 12.0}
+initial: {size: [10.0, 10.0], min_separation: 1.0}
+regions: [{start: 0.0, shape: circle, radius: 4.0}]
+walls:
+  - {center: [20.0, 5.0], size: [2.0, 4.0]}
+"""
+
+
+def test_every_element_is_named_systematically():
+    sc = parse_scenario(WALLED, "walled.yaml")
+    model = build_spec(sc).compile()
+    assert model.nbody == 1 + 3 + 1 and model.njnt == 6 and model.nu == 6
+    names = {mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_JOINT, j) for j in range(model.njnt)}
+    assert names == {f"robot{i}/{a}" for i in range(3) for a in "xy"}
+    for i in range(3):
+        act = model.actuator(f"robot{i}/ux")
+        np.testing.assert_array_equal(act.ctrlrange, [-12.0, 12.0])
+        assert model.geom(f"robot{i}/body").size[0] == 0.25
+        assert model.body(f"robot{i}").mass[0] == pytest.approx(2.0)
+    wall = model.body("wall0")
+    assert wall.jntnum[0] == 0  # static: no joints
+    np.testing.assert_allclose(model.geom("wall0/box").size[:2], [1.0, 2.0])
+    np.testing.assert_allclose(model.opt.gravity, 0.0)
+
+
+def test_motor_force_is_clipped_ctrl():
+    sc = parse_scenario(WALLED, "walled.yaml")
+    model = build_spec(sc).compile()
+    data = mujoco.MjData(model)
+    idx = index_model(model, 3, 1)
+    data.ctrl[idx.ctrl] = np.array([[5.0, -50.0], [12.0, 0.0], [-13.0, 1.0]])
+    mujoco.mj_forward(model, data)
+    np.testing.assert_array_equal(data.qfrc_actuator[idx.dof], [[5.0, -12.0], [12.0, 0.0], [-12.0, 1.0]])
+
+
+def test_keyframe_holds_the_seed_start_state():
+    sc = parse_scenario(WALLED, "walled.yaml")
+    model = build_spec(sc).compile()
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, model.key("start").id)
+    idx = index_model(model, 3, 1)
+    p = data.qpos[idx.qpos]
+    assert np.all(np.abs(p) <= 5.0)
+    assert np.min(np.linalg.norm(p[:, None] - p[None], axis=2)[np.triu_indices(3, 1)]) >= 1.0
+
+
+@pytest.mark.parametrize("path", SHIPPED, ids=[p.stem for p in SHIPPED])
+def test_checked_in_models_equal_what_the_builder_makes(path):
+    model_file = ROOT / "models" / f"{path.stem}.xml"
+    assert model_file.exists(), f"run: swarm-mj model {path} -o {model_file}"
+    assert model_file.read_text() == model_xml(load_scenario(path))
+    mujoco.MjModel.from_xml_path(str(model_file))  # and it loads as MJCF

@@ -1,0 +1,102 @@
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from swarm_mj import controller as ctl
+from swarm_mj import parse_scenario
+from swarm_mj.initial import sample_initial_state
+from swarm_mj.plant import Plant
+from swarm_mj.sim import Simulation
+
+
+def _reference_run(sc):
+    """Plain numpy semi-implicit Euler of eq. (1)-(2) under the same controller and plant forces."""
+    start = sample_initial_state(sc)
+    p, v = start.positions.copy(), start.velocities.copy()
+    pl = sc.plant
+    plant = Plant(pl.dynamics.model, pl.dynamics.params, pl.disturbance.model, pl.disturbance.params,
+                  start.tau)
+    params = sc.controller
+    centres = ctl.rbf_centres(params)
+    state = ctl.initial_state(params, len(p))
+    sched = sc.schedule()
+    dt, every = sc.simulation.timestep, round(sc.simulation.control_period / sc.simulation.timestep)
+    m, limit = sc.robots.mass, sc.robots.force_limit
+    v_r = np.asarray(sc.reference.velocity)
+    inv_m = 1.0 / m
+    force = np.zeros_like(p)
+    samples = []
+    for k in range(round(sc.simulation.duration / dt)):
+        t = k * dt
+        if k % every == 0:
+            samples.append(p.copy())
+            obs = ctl.Observation(p.copy(), v.copy(), np.asarray(sc.reference.position) + v_r * t, v_r,
+                                  sched.shape_at(t), np.ones(len(p), bool))
+            out, state = ctl.step(params, centres, state, obs, sc.simulation.control_period)
+            force = np.clip(m * out.u, -limit, limit)
+        a = (force + m * plant.accel(t, v)) * inv_m
+        v = v + dt * a
+        p = p + dt * v
+    samples.append(p.copy())
+    return np.array(samples)
+
+
+def test_ideal_mujoco_run_equals_numpy_integration(small):
+    sc = replace(small, simulation=replace(small.simulation, duration=1.5))
+    result = Simulation(sc, dynamics="ideal").run()
+    reference = _reference_run(sc)
+    assert result.status == "completed"
+    assert result.positions.shape == reference.shape
+    assert np.max(np.abs(result.positions - reference)) < 1e-9
+    assert np.max(np.abs(reference[-1] - reference[0])) > 0.5  # the robots did move
+
+
+def test_contact_and_ideal_agree_when_no_contact_can_occur(small):
+    contact = Simulation(small, dynamics="contact").run()
+    ideal = Simulation(small, dynamics="ideal").run()
+    assert contact.metrics["robot_robot_contacts"].max() == 0
+    assert np.max(np.abs(contact.positions - ideal.positions)) < 1e-9
+
+
+def test_contact_dynamics_keep_robots_apart():
+    # Two robots driven head-on with no APF: contacts must stop them overlapping; ideal lets them pass.
+    text = """
+robots: {count: 2, radius: 0.3, mass: 1.0, force_limit: 5.0}
+initial: {center: [0.0, 0.0], size: [4.0, 0.5], speed_max: 0.0, min_separation: 0.0}
+reference: {velocity: [0.0, 0.0]}
+regions: [{start: 0.0, shape: circle, radius: 0.5}]
+controller: {k_q: 0.0, k_v: 0.0, network: false, shape_accel_max: 5.0}
+plant: {dynamics: {model: none}, disturbance: {model: none}}
+simulation: {duration: 3.0}
+"""
+    sc = parse_scenario(text, "headon.yaml")
+    contact = Simulation(sc, dynamics="contact").run()
+    ideal = Simulation(sc, dynamics="ideal").run()
+    assert contact.metrics["robot_robot_contacts"].max() >= 1
+    # MuJoCo's soft contacts allow a little penetration, far less than a robot's size.
+    assert contact.metrics["min_distance"].min() > 2 * 0.3 - 0.05
+    assert ideal.metrics["min_distance"].min() < 0.3
+
+
+def test_divergence_stops_the_run_and_keeps_what_was_recorded(small):
+    # No control authority against the paper's f_i at high speed: the run must stop, not crash.
+    sc = replace(small, robots=replace(small.robots, force_limit=0.01),
+                 initial=replace(small.initial, speed_max=6.0),
+                 simulation=replace(small.simulation, duration=20.0, speed_limit=30.0))
+    result = Simulation(sc, dynamics="ideal").run()
+    assert result.status == "diverged"
+    assert "diverged at t=" in result.message and "robot(s)" in result.message
+    assert len(result.times) > 1 and np.all(np.isfinite(result.positions))
+    assert not result.passed
+
+
+@pytest.mark.parametrize("dynamics", ["contact", "ideal"])
+def test_same_seed_gives_identical_trajectories(small, dynamics):
+    a = Simulation(small, dynamics=dynamics).run()
+    b = Simulation(small, dynamics=dynamics).run()
+    np.testing.assert_array_equal(a.positions, b.positions)
+    c = Simulation(small, dynamics=dynamics, seed=7).run()
+    assert not np.array_equal(a.positions, c.positions)
