@@ -15,7 +15,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from types import FrameType
 
-from swarm_mj.config import SCENARIO_DIR, ScenarioError, load_scenario, scenario_path
+from swarm_mj.config import SCENARIO_DIR, Scenario, ScenarioError, load_scenario, scenario_path
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 
@@ -43,6 +43,8 @@ def _parser() -> argparse.ArgumentParser:
                      help="contact: robots and walls touch; ideal: contacts disabled (default: the "
                      "scenario's simulation.dynamics)")
     run.add_argument("--seed", type=int, help="seed of the initial state (default: the scenario's)")
+    run.add_argument("--seeds", type=_seed_list, metavar="LIST",
+                     help="run several seeds, e.g. 0-9 or 0,4,7, and print one row per seed")
     run.add_argument("--duration", type=float, help="simulated seconds (default: the scenario's)")
     run.add_argument("--summary", type=Path, metavar="FILE", help="write a JSON summary here")
     run.add_argument("--quiet", action="store_true", help="no progress on stderr")
@@ -58,6 +60,19 @@ def _parser() -> argparse.ArgumentParser:
 
     sub.add_parser("list", help="list the shipped scenarios", description="List shipped scenarios.")
     return p
+
+
+def _seed_list(text: str) -> list[int]:
+    seeds: list[int] = []
+    try:
+        for part in text.split(","):
+            lo, _, hi = part.partition("-")
+            seeds.extend(range(int(lo), int(hi) + 1) if hi else [int(lo)])
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a seed list like 0-9 or 1,3,5") from None
+    if not seeds:
+        raise argparse.ArgumentTypeError(f"{text!r} names no seed")
+    return seeds
 
 
 def _progress(name: str, dynamics: str):  # type: ignore[no-untyped-def]
@@ -80,11 +95,43 @@ def _write_json(path: Path, doc: object) -> None:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from swarm_mj.sim import Simulation
-
     scenario = load_scenario(scenario_path(args.scenario))
     if args.duration is not None and not args.duration > 0:
         raise ScenarioError(f"--duration: {args.duration!r} must be a positive number of seconds")
+    if args.seeds:
+        return _run_seeds(args, scenario)
+    return _run_one(args, scenario)
+
+
+def _run_seeds(args: argparse.Namespace, scenario: Scenario) -> int:
+    """One row per seed: the observed value of every check; exit 1 if any seed fails."""
+    from swarm_mj.sim import run_scenario
+
+    rows, summaries = [], []
+    for seed in args.seeds:
+        result = run_scenario(scenario, dynamics=args.dynamics, seed=seed, duration=args.duration)
+        summaries.append(result.summary())
+        cells = ["-" if c.observed is None else f"{c.observed:.3g}{'' if c.passed else '!'}"
+                 for c in result.checks]
+        rows.append([str(seed), result.status, *cells, "PASS" if result.passed else "FAIL"])
+        if not args.quiet:
+            sys.stderr.write(f"seed {seed}: {rows[-1][-1]} ({result.wall_time:.1f} s)\n")
+    header = ["seed", "status", *[c.expectation.text for c in result.checks], "result"]
+    widths = [max(len(h), *(len(r[k]) for r in rows)) for k, h in enumerate(header)]
+    print(f"{scenario.name}  dynamics={result.scenario.simulation.dynamics}  (! marks a failed check; "
+          "values are the worst observed)")
+    for row in [header, *rows]:
+        print("  ".join(cell.ljust(w) for cell, w in zip(row, widths, strict=True)))
+    passed = sum(r[-1] == "PASS" for r in rows)
+    print(f"{passed}/{len(rows)} seeds passed")
+    if args.summary:
+        _write_json(args.summary, summaries)
+    return EXIT_OK if passed == len(rows) else EXIT_FAILED
+
+
+def _run_one(args: argparse.Namespace, scenario: Scenario) -> int:
+    from swarm_mj.sim import Simulation
+
     sim = Simulation(scenario, dynamics=args.dynamics, seed=args.seed, duration=args.duration)
     sc = sim.scenario
     progress = None if args.quiet else _progress(sc.name, sc.simulation.dynamics)

@@ -46,6 +46,10 @@ class RunResult:
         times: Sample times, (T,), s.
         positions: (T, N, 2), m.
         velocities: (T, N, 2), m/s.
+        ref_positions: Reference point p_r, (T, 2), m.
+        region: Region parameters (a, b, a_in, b_in, angle) of :class:`swarm_mj.regions.Shape`,
+            relative to p_r, (T, 5), m and rad.
+        active: Robots alive (running and sensed), (T, N).
         metrics: Metric name -> (T,) series (see :data:`swarm_mj.expectations.METRICS`).
         checks: Outcome of each of the scenario's expectations.
         status: ``completed``, ``diverged`` or ``interrupted``.
@@ -57,6 +61,9 @@ class RunResult:
     times: FloatArray
     positions: FloatArray
     velocities: FloatArray
+    ref_positions: FloatArray
+    region: FloatArray
+    active: NDArray[np.bool_]
     metrics: dict[str, FloatArray]
     checks: list[CheckResult] = field(default_factory=list)
     status: Status = "completed"
@@ -221,6 +228,9 @@ class Simulation:
         times: list[float] = []
         pos: list[FloatArray] = []
         vel: list[FloatArray] = []
+        refs: list[FloatArray] = []
+        shapes: list[tuple[float, float, float, float, float]] = []
+        alive: list[NDArray[np.bool_]] = []
         series: dict[str, list[float]] = {k: [] for k in METRICS}
         status: Status = "completed"
         message = ""
@@ -246,6 +256,9 @@ class Simulation:
                     times.append(t)
                     pos.append(p)
                     vel.append(v)
+                    refs.append(p_r)
+                    shapes.append((shape.a, shape.b, shape.a_in, shape.b_in, shape.angle))
+                    alive.append(self.active.copy())
                     for key, value in sample.items():
                         series[key].append(value)
                     contacts = [0, 0]
@@ -272,6 +285,9 @@ class Simulation:
             times=np.asarray(times),
             positions=np.asarray(pos).reshape(-1, n, 2),
             velocities=np.asarray(vel).reshape(-1, n, 2),
+            ref_positions=np.asarray(refs).reshape(-1, 2),
+            region=np.asarray(shapes).reshape(-1, 5),
+            active=np.asarray(alive).reshape(-1, n),
             metrics={k: np.asarray(v) for k, v in series.items()},
             status=status,
             message=message,
