@@ -46,6 +46,8 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--seeds", type=_seed_list, metavar="LIST",
                      help="run several seeds, e.g. 0-9 or 0,4,7, and print one row per seed")
     run.add_argument("--duration", type=float, help="simulated seconds (default: the scenario's)")
+    run.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", dest="overrides",
+                     help="override a scenario value, e.g. --set controller.network=false (repeatable)")
     run.add_argument("--summary", type=Path, metavar="FILE", help="write a JSON summary here")
     run.add_argument("--quiet", action="store_true", help="no progress on stderr")
 
@@ -94,8 +96,18 @@ def _write_json(path: Path, doc: object) -> None:
     tmp.replace(path)
 
 
+def _overrides(pairs: list[str]) -> dict[str, str]:
+    out = {}
+    for pair in pairs:
+        key, sep, value = pair.partition("=")
+        if not sep:
+            raise ScenarioError(f"--set {pair}: write KEY=VALUE, e.g. controller.k_v=1.3")
+        out[key.strip()] = value
+    return out
+
+
 def cmd_run(args: argparse.Namespace) -> int:
-    scenario = load_scenario(scenario_path(args.scenario))
+    scenario = load_scenario(scenario_path(args.scenario), _overrides(args.overrides))
     if args.duration is not None and not args.duration > 0:
         raise ScenarioError(f"--duration: {args.duration!r} must be a positive number of seconds")
     if args.seeds:

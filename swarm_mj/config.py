@@ -296,7 +296,8 @@ class _Converter:
                 return tuple(self.convert(args[0], v, (*path, i)) for i, v in enumerate(value))
             if len(value) != len(args):
                 return self._raise(path, f"{value!r} must be a list of {len(args)} values")
-            return tuple(self.convert(a, v, (*path, i)) for i, (a, v) in enumerate(zip(args, value, strict=True)))
+            pairs = enumerate(zip(args, value, strict=True))
+            return tuple(self.convert(a, v, (*path, i)) for i, (a, v) in pairs)
         if origin is dict:
             if not isinstance(value, dict):
                 return self._raise(path, f"{value!r} is not a mapping")
@@ -447,8 +448,33 @@ def _validate(s: Scenario, conv: _Converter) -> None:
                  f"{text!r}: t={check.time} is after the end of the run ({sim.duration} s)")
 
 
-def parse_scenario(text: str, file: str = "<string>") -> Scenario:
-    """Parse and validate scenario YAML text. Raises :class:`ScenarioError`."""
+def _apply_override(doc: dict[str, Any], key: str, raw: str, file: str) -> None:
+    """Set a dotted key (``controller.k_v``) of the parsed document to a YAML-parsed value."""
+    parts = key.split(".")
+    if not all(parts):
+        raise ScenarioError(f"{file}: --set {key}={raw}: the key must be dotted names like controller.k_v")
+    try:
+        value = yaml.safe_load(raw)
+    except yaml.YAMLError:
+        raise ScenarioError(f"{file}: --set {key}={raw}: the value is not valid YAML") from None
+    node: Any = doc
+    for part in parts[:-1]:
+        if not isinstance(node.get(part, {}), dict):
+            raise ScenarioError(f"{file}: --set {key}: {part} is not a section")
+        node = node.setdefault(part, {})
+    node[parts[-1]] = value
+
+
+def parse_scenario(
+    text: str, file: str = "<string>", overrides: dict[str, str] | None = None
+) -> Scenario:
+    """Parse and validate scenario YAML text. Raises :class:`ScenarioError`.
+
+    Args:
+        text: The YAML text.
+        file: Its name, for messages.
+        overrides: Dotted keys and YAML values applied before validation (``--set``).
+    """
     located = _Located(text)
     conv = _Converter(file, located)
     try:
@@ -462,6 +488,8 @@ def parse_scenario(text: str, file: str = "<string>") -> Scenario:
         raise ScenarioError(f"{file}: the file is empty; a scenario is a YAML mapping of sections")
     if not isinstance(doc, dict):
         raise ScenarioError(f"{file}: expected a YAML mapping of sections, got a {type(doc).__name__}")
+    for key, raw in (overrides or {}).items():
+        _apply_override(doc, key, raw, file)
     scenario = conv.dataclass(Scenario, doc, ())
     if not scenario.name:
         scenario = dataclasses.replace(scenario, name=Path(file).stem)
@@ -469,7 +497,7 @@ def parse_scenario(text: str, file: str = "<string>") -> Scenario:
     return dataclasses.replace(scenario, source=text)
 
 
-def load_scenario(path: str | Path) -> Scenario:
+def load_scenario(path: str | Path, overrides: dict[str, str] | None = None) -> Scenario:
     """Load a scenario from a YAML file. Raises :class:`ScenarioError` with a one-line message."""
     path = Path(path)
     if not path.exists():
@@ -485,7 +513,7 @@ def load_scenario(path: str | Path) -> Scenario:
         raise ScenarioError(f"{path}: cannot be read: {err.strerror}") from None
     if "\x00" in text:
         raise ScenarioError(f"{path}: not a text file (it holds NUL bytes)")
-    return parse_scenario(text, str(path))
+    return parse_scenario(text, str(path), overrides)
 
 
 SCENARIO_DIR = Path(__file__).resolve().parent.parent / "scenarios"

@@ -38,7 +38,7 @@ def test_objective_gradients_match_finite_differences(name):
     rel = np.random.default_rng(2).uniform(-20, 20, (100, 2))
     _, grad = regions.objectives(shape, rel)
     for m in range(grad.shape[1]):
-        numeric = _numeric_gradient(lambda r: regions.objectives(shape, r)[0][:, m], rel)
+        numeric = _numeric_gradient(lambda r, m=m: regions.objectives(shape, r)[0][:, m], rel)
         np.testing.assert_allclose(grad[:, m], numeric, rtol=1e-6, atol=1e-6)
 
 

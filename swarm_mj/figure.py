@@ -1,0 +1,200 @@
+"""Paper-style figures of a run, and the drawing geometry the figure and the recording share.
+
+Importing this module needs only numpy. :func:`draw_figure` needs matplotlib, an optional extra
+(``pip install 'swarm_mj[plot]'``), imported when it is called.
+
+:func:`draw_figure` takes a :class:`swarm_mj.sim.RunResult` or the object that
+:func:`swarm_mj.arrays.load_run` returns: it only reads ``times``, ``positions``, ``ref_positions``,
+``region``, ``active`` and ``scenario.name`` / ``scenario.robots.radius`` / ``scenario.walls``.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from swarm_mj.arrays import temporary_sibling
+
+FloatArray = NDArray[np.float64]
+
+BOUNDARY_POINTS = 64  # samples per boundary ellipse (the strip repeats the first one to close)
+TRAIL_SECONDS = 3.0  # s of trajectory drawn behind each robot
+PANELS = 4
+FIGSIZE = (10.0, 9.0)  # in
+DPI = 100
+MARGIN = 2.0  # m around the swarm and region in each panel
+INACTIVE_RGBA = (150, 150, 150, 160)
+WALL_RGBA = (90, 90, 90, 255)
+REGION_RGBA = (40, 40, 40, 255)
+REFERENCE_RGBA = (0, 0, 0, 255)
+
+
+def robot_colors(n: int) -> NDArray[np.uint8]:
+    """A distinct, deterministic colour per robot: hues spread round the HSV wheel, (N, 4) RGBA."""
+    hue = (np.arange(n) * 0.618033988749895) % 1.0  # golden-ratio steps keep neighbours apart
+    sat, val = 0.75, 0.9
+    k = (np.array([5.0, 3.0, 1.0])[None, :] + hue[:, None] * 6.0) % 6.0  # (N, 3)
+    rgb = val - val * sat * np.clip(np.minimum(k, 4.0 - k), 0.0, 1.0)
+    rgba = np.empty((n, 4), dtype=np.uint8)
+    rgba[:, :3] = np.round(rgb * 255.0).astype(np.uint8)
+    rgba[:, 3] = 255
+    return rgba
+
+
+def region_boundaries(
+    region: FloatArray, ref_positions: FloatArray, points: int = BOUNDARY_POINTS
+) -> tuple[FloatArray, FloatArray, NDArray[np.bool_]]:
+    """World-frame boundary ellipses of the region at each sample.
+
+    Args:
+        region: (a, b, a_in, b_in, angle) per sample, (T, 5), m and rad.
+        ref_positions: p_r per sample, (T, 2), m.
+        points: Samples per ellipse.
+
+    Returns:
+        outer: Closed outer boundary, (T, points + 1, 2), m.
+        inner: Closed inner boundary, (T, points + 1, 2), m (meaningless where ``has_inner`` is False).
+        has_inner: Whether the region has a hole at each sample, (T,).
+    """
+    region = np.asarray(region, dtype=np.float64).reshape(-1, 5)
+    ref = np.asarray(ref_positions, dtype=np.float64).reshape(-1, 2)
+    theta = np.linspace(0.0, 2.0 * np.pi, points + 1)
+    theta[-1] = 0.0  # close the strip exactly
+    ct, st = np.cos(theta)[None, :], np.sin(theta)[None, :]  # (1, P)
+    ca, sa = np.cos(region[:, 4])[:, None], np.sin(region[:, 4])[:, None]  # (T, 1)
+
+    def ellipse(rx: FloatArray, ry: FloatArray) -> FloatArray:
+        qx, qy = rx[:, None] * ct, ry[:, None] * st  # (T, P) in the region's axes
+        return np.stack([ref[:, :1] + ca * qx - sa * qy, ref[:, 1:] + sa * qx + ca * qy], axis=2)
+
+    has_inner = (region[:, 2] > 0.0) & (region[:, 3] > 0.0)
+    return ellipse(region[:, 0], region[:, 1]), ellipse(region[:, 2], region[:, 3]), has_inner
+
+
+def _panel_indices(times: FloatArray, panel_times: Sequence[float] | None) -> NDArray[np.intp]:
+    if len(times) == 0:
+        raise ValueError("the run has no samples to draw")
+    if panel_times is None:
+        wanted = np.linspace(times[0], times[-1], PANELS)
+    else:
+        wanted = np.asarray(panel_times, dtype=np.float64).reshape(-1)
+        if len(wanted) == 0:
+            raise ValueError("panel_times is empty")
+        step = float(np.median(np.diff(times))) if len(times) > 1 else 0.0
+        outside = (wanted < times[0] - step) | (wanted > times[-1] + step)
+        if np.any(outside):
+            raise ValueError(f"panel times {wanted[outside].tolist()} lie outside the run, which covers "
+                             f"t = {times[0]:g} .. {times[-1]:g} s")
+    k = np.clip(np.searchsorted(times, wanted), 1, max(len(times) - 1, 1))
+    if len(times) == 1:
+        return np.zeros(len(wanted), dtype=np.intp)
+    nearer_left = np.abs(wanted - times[k - 1]) <= np.abs(times[k] - wanted)
+    return np.where(nearer_left, k - 1, k).astype(np.intp)
+
+
+def draw_figure(result: Any, path: str | Path, panel_times: Sequence[float] | None = None,
+                *, dpi: int = DPI) -> Path:
+    """Draw the swarm at a few instants, one panel each (2 columns), and save the image.
+
+    Each panel shows the robots (circles of the robot radius; coloured while active, grey when not),
+    their trajectories over the last :data:`TRAIL_SECONDS`, the region boundary around the reference
+    point and the walls, in metres with equal aspect. All panels share one scale.
+
+    Args:
+        result: A :class:`swarm_mj.sim.RunResult` or the object :func:`swarm_mj.arrays.load_run` returns.
+        path: Output image; the format follows the suffix (``.png`` if none).
+        panel_times: Instants to draw, s; each panel shows the nearest sample. Default: four evenly
+            spaced over the run.
+        dpi: Pixels per inch; the image is :data:`FIGSIZE` times this.
+
+    Returns:
+        The path written.
+
+    Raises:
+        RuntimeError: matplotlib is not installed.
+        ValueError: The run is empty or a panel time lies outside it.
+    """
+    try:
+        import matplotlib
+    except ImportError as exc:
+        raise RuntimeError("the figure needs matplotlib: pip install 'swarm_mj[plot]'") from exc
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.collections import LineCollection, PatchCollection
+    from matplotlib.patches import Circle, Rectangle
+
+    path = Path(path)
+    times = np.asarray(result.times, dtype=np.float64)
+    positions = np.asarray(result.positions, dtype=np.float64)  # (T, N, 2)
+    active = np.asarray(result.active, dtype=bool)  # (T, N)
+    ref = np.asarray(result.ref_positions, dtype=np.float64)  # (T, 2)
+    scenario = result.scenario
+    radius = float(scenario.robots.radius)
+    walls = [(np.asarray(w.center, dtype=np.float64), np.asarray(w.size, dtype=np.float64))
+             for w in scenario.walls]
+    indices = _panel_indices(times, panel_times)
+    outer, inner, has_inner = region_boundaries(result.region, ref)
+    n = positions.shape[1]
+    colours = robot_colors(n) / 255.0
+    grey = np.array(INACTIVE_RGBA) / 255.0
+
+    # One scale for every panel: the largest half-extent (robots, trails, region) plus a margin.
+    views = []
+    for k in indices:
+        k0 = int(np.searchsorted(times, times[k] - TRAIL_SECONDS))
+        pts = np.concatenate([positions[k0 : k + 1].reshape(-1, 2), outer[k]])
+        pts = pts[np.all(np.isfinite(pts), axis=1)]
+        lo, hi = pts.min(axis=0), pts.max(axis=0)
+        views.append((k0, (lo + hi) / 2.0, (hi - lo) / 2.0))
+    half = np.max([v[2] for v in views], axis=0) + MARGIN
+    half = np.maximum(half, half.max() * np.array([1.0, 0.6]))  # keep panels from becoming slivers
+
+    ncols = 1 if len(indices) == 1 else 2
+    nrows = int(np.ceil(len(indices) / ncols))
+    fig, axes = plt.subplots(nrows, ncols, figsize=FIGSIZE, dpi=dpi, squeeze=False, layout="constrained")
+    try:
+        for ax, k, (k0, centre, _) in zip(axes.flat, indices, views, strict=False):
+            for centre_w, size_w in walls:
+                ax.add_patch(Rectangle(tuple(centre_w - size_w / 2.0), size_w[0], size_w[1],
+                                       facecolor=np.array(WALL_RGBA) / 255.0, edgecolor="none", zorder=1))
+            trails = np.swapaxes(positions[k0 : k + 1], 0, 1)  # (N, L, 2)
+            ax.add_collection(LineCollection(list(trails), colors=colours, linewidths=0.6, alpha=0.6,
+                                             zorder=2))
+            ax.plot(outer[k, :, 0], outer[k, :, 1], color=np.array(REGION_RGBA) / 255.0, lw=1.2,
+                    ls="--", zorder=3)
+            if has_inner[k]:
+                ax.plot(inner[k, :, 0], inner[k, :, 1], color=np.array(REGION_RGBA) / 255.0, lw=1.2,
+                        ls="--", zorder=3)
+            face = np.where(active[k][:, None], colours, grey[None, :])
+            circles = [Circle((float(x), float(y)), radius) for x, y in positions[k]]
+            ax.add_collection(PatchCollection(circles, facecolors=face, edgecolors="black",
+                                              linewidths=0.3, zorder=4))
+            ax.plot(*ref[k], marker="+", color=np.array(REFERENCE_RGBA) / 255.0, ms=8, zorder=5)
+            ax.set_xlim(centre[0] - half[0], centre[0] + half[0])
+            ax.set_ylim(centre[1] - half[1], centre[1] + half[1])
+            ax.set_aspect("equal", adjustable="box")
+            ax.set_title(f"t = {times[k]:.1f} s")
+            ax.set_xlabel("x (m)")
+            ax.set_ylabel("y (m)")
+        for ax in axes.flat[len(indices):]:
+            ax.set_visible(False)
+        if getattr(scenario, "name", ""):
+            fig.suptitle(scenario.name)
+        fmt = path.suffix.lstrip(".").lower() or "png"
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = temporary_sibling(path)
+        try:
+            with open(tmp, "xb") as fh:
+                fig.savefig(fh, format=fmt, dpi=dpi)
+            os.replace(tmp, path)
+        except BaseException:
+            tmp.unlink(missing_ok=True)
+            raise
+    finally:
+        plt.close(fig)
+    return path

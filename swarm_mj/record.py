@@ -1,0 +1,277 @@
+"""A run as a rerun recording (``.rrd``): the only module that imports rerun.
+
+It owns the entity-path scheme and the viewer layout (the constants below). Everything that changes
+over time is sent in columns (``send_columns``) on the duration timeline :data:`TIMELINE`, in
+blocks of at most :data:`BLOCK_BYTES` per column; what never changes is logged once as static.
+
+Entity paths::
+
+    world/walls          Boxes2D, static                    walls (centre, full size), m
+    world/robots         Points2D over sim_time             robot centres, m; radii static; colour by
+                                                            robot, grey while inactive (logged when
+                                                            the active set changes)
+    world/velocities     Arrows2D over sim_time             v * VELOCITY_ARROW_SECONDS, from each robot
+    world/reference      Points2D over sim_time             p_r
+    world/region         LineStrips2D over sim_time         region boundary: outer and (if any) inner
+                                                            ellipse, BOUNDARY_POINTS samples each
+    metrics/<name>       Scalars over sim_time              each series of RunResult.metrics
+    events               TextLog, at the last sample        why the run stopped, if it did not complete
+    info/scenario        TextDocument, static               the scenario's YAML text
+    info/metadata        TextDocument, static               seed, dynamics, status, checks, versions
+
+Reproducibility: the recording id is derived from the scenario name, seed and dynamics, the
+``log_time`` and ``log_tick`` timelines are off, the wall-clock start-time property is not sent and
+nothing time-dependent (such as the run's wall time) is written. The data content of two recordings
+of one run is therefore identical. The bytes are not: rerun 0.41 stamps every row and chunk with a
+time-based id (TUID), gives the blueprint store and its views random ids and writes the blueprint's
+rows with ``log_time``, and none of it can be seeded or switched off from the SDK.
+"""
+
+from __future__ import annotations
+
+import os
+import uuid
+from collections.abc import Callable
+from importlib import metadata
+from pathlib import Path
+from typing import Any
+
+import mujoco
+import numpy as np
+import rerun as rr
+import rerun.blueprint as rrb
+import yaml
+from numpy.typing import NDArray
+
+from swarm_mj.arrays import temporary_sibling
+from swarm_mj.figure import (
+    BOUNDARY_POINTS,
+    INACTIVE_RGBA,
+    REFERENCE_RGBA,
+    REGION_RGBA,
+    WALL_RGBA,
+    region_boundaries,
+    robot_colors,
+)
+from swarm_mj.sim import RunResult
+
+APPLICATION_ID = "swarm_mj"
+TIMELINE = "sim_time"  # duration timeline, s of simulated time
+
+WORLD = "world"
+WALLS = "world/walls"
+ROBOTS = "world/robots"
+VELOCITIES = "world/velocities"
+REFERENCE = "world/reference"
+REGION = "world/region"
+METRICS = "metrics"
+EVENTS = "events"
+SCENARIO_TEXT = "info/scenario"
+METADATA = "info/metadata"
+
+BLOCK_BYTES = 4 * 2**20  # per column and send_columns call: a few MB; one huge call is slower
+VELOCITY_ARROW_SECONDS = 0.2  # an arrow is the distance covered in this time, m
+REGION_LINE_RADIUS = 0.05  # m
+ARROW_RADIUS = 0.03  # m
+REFERENCE_RADIUS = 0.3  # m
+
+# Fixed namespace of swarm_mj's recording ids (uuid5 of name, seed and dynamics under it).
+_RECORDING_NAMESPACE = uuid.UUID("6f1c2a8e-5b0d-4f7e-9a51-2d3c4b5a6e70")
+
+
+def recording_id(name: str, seed: int, dynamics: str) -> str:
+    """The deterministic recording id of a scenario run: a UUID5 of its name, seed and dynamics."""
+    return str(uuid.uuid5(_RECORDING_NAMESPACE, f"{name}\x1f{seed}\x1f{dynamics}"))
+
+
+def blueprint() -> rrb.Blueprint:
+    """The viewer layout: the 2-D world beside the metrics, with the run's texts under them; paused."""
+    return rrb.Blueprint(
+        rrb.Horizontal(
+            rrb.Spatial2DView(name="swarm", origin=WORLD, contents=f"{WORLD}/**"),
+            rrb.Vertical(
+                rrb.TimeSeriesView(name="metrics", origin=METRICS, contents=f"{METRICS}/**"),
+                rrb.Tabs(
+                    rrb.TextDocumentView(name="run", origin=METADATA),
+                    rrb.TextDocumentView(name="scenario", origin=SCENARIO_TEXT),
+                    rrb.TextLogView(name="events", origin=EVENTS),
+                ),
+                row_shares=[3, 1],
+            ),
+            column_shares=[3, 2],
+        ),
+        rrb.TimePanel(timeline=TIMELINE, play_state="paused"),
+    )
+
+
+def _sample_indices(n: int, every: int) -> NDArray[np.intp]:
+    """Every ``every``-th of n samples, always keeping the last one."""
+    idx = np.arange(0, n, every, dtype=np.intp)
+    if n and idx[-1] != n - 1:
+        idx = np.append(idx, n - 1)
+    return idx
+
+
+def _send_blocks(
+    rec: rr.RecordingStream,
+    entity: str,
+    times: NDArray[np.float64],
+    bytes_per_row: int,
+    columns: Callable[[slice], Any],
+) -> None:
+    """send_columns over ``times`` in blocks of at most BLOCK_BYTES; ``columns(rows)`` builds one block."""
+    rows = max(1, BLOCK_BYTES // max(bytes_per_row, 1))
+    for start in range(0, len(times), rows):
+        block = slice(start, start + rows)
+        rec.send_columns(entity, indexes=[rr.TimeColumn(TIMELINE, duration=times[block])],
+                         columns=columns(block), strict=True)
+
+
+def _metadata_text(result: RunResult, samples: int, every: int) -> str:
+    sc = result.scenario
+    summary = result.summary()
+    info = {
+        "scenario": sc.name,
+        "description": sc.description,
+        "seed": sc.seed,
+        "dynamics": sc.simulation.dynamics,
+        "status": result.status,
+        "message": result.message,
+        "passed": result.passed,
+        "robots": sc.robots.count,
+        "simulated_time_s": summary["simulated_time"],
+        "samples": {"run": int(len(result.times)), "recorded": samples, "record_every": every},
+        "checks": [{"check": c["check"], "passed": c["passed"], "observed": c["observed"]}
+                   for c in summary["checks"]],
+        "versions": {
+            "swarm_mj": summary["versions"]["swarm_mj"],
+            "mujoco": mujoco.__version__,
+            "rerun": metadata.version("rerun-sdk"),
+            "numpy": np.__version__,
+        },
+    }
+    return yaml.safe_dump(info, sort_keys=False, allow_unicode=True)
+
+
+def _log_static(rec: rr.RecordingStream, result: RunResult, samples: int, every: int) -> None:
+    sc = result.scenario
+    n = sc.robots.count
+
+    def static(entity: str, archetype: Any) -> None:
+        rec.log(entity, archetype, static=True, strict=True)
+
+    if sc.walls:
+        static(WALLS, rr.Boxes2D(centers=[w.center for w in sc.walls], sizes=[w.size for w in sc.walls],
+                                 colors=WALL_RGBA))
+    static(SCENARIO_TEXT, rr.TextDocument(sc.source, media_type=rr.MediaType.TEXT))
+    static(METADATA, rr.TextDocument(_metadata_text(result, samples, every), media_type=rr.MediaType.TEXT))
+    static(ROBOTS, rr.Points2D.from_fields(radii=sc.robots.radius, show_labels=False,
+                                           labels=[f"robot{i}" for i in range(n)]))
+    static(VELOCITIES, rr.Arrows2D.from_fields(radii=ARROW_RADIUS))
+    static(REFERENCE, rr.Points2D.from_fields(radii=REFERENCE_RADIUS, colors=REFERENCE_RGBA, labels="p_r",
+                                              show_labels=False))
+    static(REGION, rr.LineStrips2D.from_fields(radii=REGION_LINE_RADIUS, colors=REGION_RGBA))
+    for name in result.metrics:
+        static(f"{METRICS}/{name}", rr.SeriesLines(names=name))
+
+
+def _log_series(rec: rr.RecordingStream, result: RunResult, idx: NDArray[np.intp]) -> None:
+    n = result.scenario.robots.count
+    t = np.asarray(result.times, dtype=np.float64)[idx]  # (S,)
+    pos = np.asarray(result.positions, dtype=np.float32)[idx]  # (S, N, 2)
+    vel = np.asarray(result.velocities, dtype=np.float32)[idx] * np.float32(VELOCITY_ARROW_SECONDS)
+    active = np.asarray(result.active, dtype=bool)[idx]  # (S, N)
+
+    def per_row(rows: NDArray[Any]) -> NDArray[np.int64]:
+        return np.full(len(rows), n, dtype=np.int64)  # N items in each row of a block
+
+    _send_blocks(rec, ROBOTS, t, 8 * n, lambda b: rr.Points2D.columns(
+        positions=pos[b].reshape(-1, 2)).partition(per_row(pos[b])))
+    _send_blocks(rec, VELOCITIES, t, 16 * n, lambda b: rr.Arrows2D.columns(
+        origins=pos[b].reshape(-1, 2), vectors=vel[b].reshape(-1, 2)).partition(per_row(pos[b])))
+
+    # Colours only where the active set changes (latest-at fills the rows between).
+    changed = np.flatnonzero(np.r_[True, np.any(active[1:] != active[:-1], axis=1)])
+    colours = np.where(active[changed][:, :, None], robot_colors(n)[None], np.array(INACTIVE_RGBA, np.uint8))
+    _send_blocks(rec, ROBOTS, t[changed], 4 * n, lambda b: rr.Points2D.columns(
+        colors=colours[b].reshape(-1, 4)).partition(per_row(colours[b])))
+    _send_blocks(rec, VELOCITIES, t[changed], 4 * n, lambda b: rr.Arrows2D.columns(
+        colors=colours[b].reshape(-1, 4)).partition(per_row(colours[b])))
+
+    ref = np.asarray(result.ref_positions, dtype=np.float64)[idx]  # (S, 2)
+    _send_blocks(rec, REFERENCE, t, 8, lambda b: rr.Points2D.columns(positions=ref[b].astype(np.float32)))
+
+    outer, inner, has_inner = region_boundaries(np.asarray(result.region)[idx], ref)  # (S, P+1, 2)
+    strips_per_row = 1 + has_inner.astype(np.int64)
+
+    def region_block(b: slice) -> Any:
+        both = np.stack([outer[b], inner[b]], axis=1)  # (B, 2, P+1, 2)
+        keep = np.stack([np.ones_like(has_inner[b]), has_inner[b]], axis=1).reshape(-1)
+        strips = both.reshape(-1, BOUNDARY_POINTS + 1, 2)[keep].astype(np.float32)
+        return rr.LineStrips2D.columns(strips=strips).partition(strips_per_row[b])
+
+    _send_blocks(rec, REGION, t, 2 * 8 * (BOUNDARY_POINTS + 1), region_block)
+
+    for name, series in result.metrics.items():
+        values = np.asarray(series, dtype=np.float64)[idx]
+        _send_blocks(rec, f"{METRICS}/{name}", t, 8, lambda b, v=values: rr.Scalars.columns(scalars=v[b]))
+
+
+def _log_event(rec: rr.RecordingStream, result: RunResult) -> None:
+    """Why the run stopped early, at its last sample (t = 0 if it has none)."""
+    if result.status == "completed":
+        return
+    t_end = np.asarray(result.times[-1:] if len(result.times) else [0.0], dtype=np.float64)
+    level = "ERROR" if result.status == "diverged" else "WARN"
+    text = result.message or result.status
+    _send_blocks(rec, EVENTS, t_end, len(text), lambda b: rr.TextLog.columns(text=[text], level=[level]))
+
+
+def write_rrd(result: RunResult, path: str | Path, record_every: int = 1) -> Path:
+    """Write a run as one rerun recording file, headless (no viewer is started).
+
+    The file is written under a temporary name next to ``path`` and renamed when complete, so
+    ``path`` is either the previous file or the whole new one. The viewer layout of
+    :func:`blueprint` is stored in the file.
+
+    Args:
+        result: The run.
+        path: Output ``.rrd`` file.
+        record_every: Record every k-th sample (the last sample is always recorded).
+
+    Returns:
+        The path written.
+
+    Raises:
+        ValueError: ``record_every`` is below 1.
+    """
+    if record_every < 1:
+        raise ValueError(f"record_every must be >= 1, got {record_every!r}")
+    path = Path(path)
+    sc = result.scenario
+    dynamics = sc.simulation.dynamics
+    idx = _sample_indices(len(result.times), record_every)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = temporary_sibling(path)
+    # send_properties=False: the default properties carry the wall-clock start time.
+    rec = rr.RecordingStream(APPLICATION_ID, recording_id=recording_id(sc.name, sc.seed, dynamics),
+                             send_properties=False)
+    done = False
+    try:
+        rec.set_log_time_enabled(False)
+        rec.set_log_tick_enabled(False)
+        rec.save(tmp, default_blueprint=blueprint())
+        rec.send_recording_name(f"{sc.name or 'scenario'} (seed {sc.seed}, {dynamics})")
+        _log_static(rec, result, len(idx), record_every)
+        if len(idx):
+            _log_series(rec, result, idx)
+        _log_event(rec, result)
+        rec.flush()
+        done = True
+    finally:
+        rec.disconnect()
+        if done:
+            os.replace(tmp, path)
+        else:
+            tmp.unlink(missing_ok=True)
+    return path

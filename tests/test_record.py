@@ -1,0 +1,254 @@
+"""The rerun recording, read back with rerun's own reader."""
+
+from __future__ import annotations
+
+import dataclasses
+import textwrap
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pyarrow as pa
+import pytest
+import yaml
+from rerun.chunk import RrdReader
+
+from swarm_mj import parse_scenario
+from swarm_mj.expectations import METRICS
+from swarm_mj.record import (
+    APPLICATION_ID,
+    BOUNDARY_POINTS,
+    EVENTS,
+    METADATA,
+    REFERENCE,
+    REGION,
+    ROBOTS,
+    SCENARIO_TEXT,
+    TIMELINE,
+    VELOCITIES,
+    WALLS,
+    recording_id,
+    write_rrd,
+)
+from swarm_mj.sim import RunResult, Simulation
+
+# Six robots for 1.5 s; the circle turns into a ring from t = 0.5 s so the region has a hole at the
+# end; one wall far ahead of the start area.
+TEXT = textwrap.dedent("""
+    name: rec_test
+    seed: 3
+    robots: {count: 6, radius: 0.2, mass: 1.5, force_limit: 30.0}
+    initial: {center: [0.0, 0.0], size: [12.0, 12.0], speed_max: 1.0, min_separation: 2.0}
+    reference: {position: [0.0, 0.0], velocity: [1.0, 0.0]}
+    regions:
+      - {start: 0.0, shape: circle, radius: 3.0}
+      - {start: 0.5, blend: 0.5, shape: ring, inner: 1.0, outer: 3.5}
+    walls:
+      - {center: [20.0, 0.0], size: [1.0, 4.0]}
+    simulation: {timestep: 0.002, control_period: 0.01, duration: 1.5, dynamics: ideal}
+""")
+N = 6
+SAMPLES = 151  # t = 0, 0.01, ..., 1.5 s
+
+
+@pytest.fixture(scope="module")
+def result() -> RunResult:
+    return Simulation(parse_scenario(TEXT, "t.yaml"), dynamics="ideal").run()
+
+
+@pytest.fixture(scope="module")
+def rrd(result: RunResult, tmp_path_factory: pytest.TempPathFactory) -> Path:
+    return write_rrd(result, tmp_path_factory.mktemp("rrd") / "run.rrd")
+
+
+def _tables(path: Path, entity: str, *, static: bool = False) -> list[pa.Table]:
+    """The chunks of one entity as tables (temporal ones sorted by time)."""
+    chunks = [c for c in RrdReader(path).stream() if c.entity_path == "/" + entity and c.is_static == static]
+    tables = [pa.Table.from_batches([c.to_record_batch()]) for c in chunks]
+    if not static:
+        tables.sort(key=lambda t: t.column(TIMELINE)[0].value)
+    return tables
+
+
+def _column(path: Path, entity: str, component: str, *, static: bool = False) -> tuple[np.ndarray, list[Any]]:
+    """(times in s, values) of one component of an entity, across its chunks."""
+    times: list[np.ndarray] = []
+    values: list[Any] = []
+    for table in _tables(path, entity, static=static):
+        if component not in table.column_names:
+            continue
+        if not static:
+            times.append(table.column(TIMELINE).cast(pa.int64()).to_numpy() * 1e-9)
+        values.extend(table.column(component).to_pylist())
+    return (np.concatenate(times) if times else np.zeros(0)), values
+
+
+def test_run_is_the_expected_size(result: RunResult) -> None:
+    assert result.status == "completed"
+    assert result.positions.shape == (SAMPLES, N, 2)
+
+
+def test_stores_ids_and_entity_paths(rrd: Path, result: RunResult) -> None:
+    reader = RrdReader(rrd)
+    (recording,) = reader.recordings()
+    assert recording.application_id == APPLICATION_ID
+    assert recording.recording_id == recording_id("rec_test", 3, "ideal")
+    assert len(reader.blueprints()) == 1  # the layout travels in the file
+    paths = {c.entity_path for c in reader.stream()}
+    expected = {ROBOTS, VELOCITIES, REFERENCE, REGION, WALLS, SCENARIO_TEXT, METADATA}
+    expected |= {f"metrics/{name}" for name in METRICS}
+    assert {"/" + p for p in expected} <= paths
+    assert "/" + EVENTS not in paths  # the run completed: nothing to report
+
+
+def test_recording_id_depends_on_name_seed_and_dynamics() -> None:
+    ids = {recording_id("a", 0, "ideal"), recording_id("a", 1, "ideal"), recording_id("a", 0, "contact"),
+           recording_id("b", 0, "ideal")}
+    assert len(ids) == 4
+    assert recording_id("a", 0, "ideal") == recording_id("a", 0, "ideal")
+
+
+def test_robots_every_step(rrd: Path, result: RunResult) -> None:
+    times, rows = _column(rrd, ROBOTS, "Points2D:positions")
+    assert len(rows) == SAMPLES
+    assert all(len(row) == N for row in rows)
+    np.testing.assert_allclose(np.asarray(rows), result.positions, rtol=1e-6, atol=1e-5)  # float32
+    np.testing.assert_allclose(times, result.times, atol=1e-9)
+    assert times[0] == 0.0 and times[-1] == pytest.approx(1.5, abs=1e-9)
+    _, arrows = _column(rrd, VELOCITIES, "Arrows2D:origins")
+    assert len(arrows) == SAMPLES and all(len(row) == N for row in arrows)
+    # All robots stay active: one colour row, at t = 0, none of them grey.
+    colour_times, colours = _column(rrd, ROBOTS, "Points2D:colors")
+    assert list(colour_times) == [0.0] and len(colours[0]) == N
+    (radii,) = _column(rrd, ROBOTS, "Points2D:radii", static=True)[1]
+    assert radii == [pytest.approx(0.2)]
+
+
+@pytest.mark.parametrize(("every", "expected"), [(1, SAMPLES), (10, 16), (7, 23)])
+def test_record_every_thins_and_keeps_the_last_sample(
+    result: RunResult, tmp_path: Path, every: int, expected: int
+) -> None:
+    path = write_rrd(result, tmp_path / "thin.rrd", record_every=every)
+    series = [(ROBOTS, "Points2D:positions"), (REFERENCE, "Points2D:positions"),
+              (REGION, "LineStrips2D:strips"), ("metrics/inside_fraction", "Scalars:scalars")]
+    for entity, component in series:
+        times, rows = _column(path, entity, component)
+        assert len(rows) == expected, entity
+        assert times[0] == 0.0 and times[-1] == pytest.approx(result.times[-1], abs=1e-9)
+        np.testing.assert_allclose(np.diff(times[:-1]), every * 0.01, atol=1e-9)
+
+
+def test_record_every_must_be_positive(result: RunResult, tmp_path: Path) -> None:
+    with pytest.raises(ValueError, match="record_every"):
+        write_rrd(result, tmp_path / "x.rrd", record_every=0)
+
+
+def test_region_boundary_follows_the_schedule(rrd: Path, result: RunResult) -> None:
+    times, strips = _column(rrd, REGION, "LineStrips2D:strips")
+    assert [len(s) for s in strips[:50]] == [1] * 50  # a disc up to t = 0.5 s
+    assert [len(s) for s in strips[100:]] == [2] * (SAMPLES - 100)  # outer and inner after the blend
+    first = np.asarray(strips[0][0])
+    assert first.shape == (BOUNDARY_POINTS + 1, 2)
+    np.testing.assert_allclose(np.linalg.norm(first - result.ref_positions[0], axis=1), 3.0, rtol=1e-6)
+    outer, inner = (np.asarray(s) for s in strips[-1])
+    np.testing.assert_allclose(np.linalg.norm(outer - result.ref_positions[-1], axis=1), 3.5, rtol=1e-6)
+    np.testing.assert_allclose(np.linalg.norm(inner - result.ref_positions[-1], axis=1), 1.0, rtol=1e-5)
+
+
+def test_metrics_match_the_run(rrd: Path, result: RunResult) -> None:
+    for name, series in result.metrics.items():
+        _, values = _column(rrd, f"metrics/{name}", "Scalars:scalars")
+        np.testing.assert_array_equal(np.asarray(values).reshape(-1), series)
+
+
+def test_static_texts_and_walls(rrd: Path, result: RunResult) -> None:
+    (meta,) = _column(rrd, METADATA, "TextDocument:text", static=True)[1]
+    info = yaml.safe_load(meta[0])
+    assert info["seed"] == 3
+    assert info["dynamics"] == "ideal"
+    assert info["status"] == "completed"
+    assert set(info["versions"]) == {"swarm_mj", "mujoco", "rerun", "numpy"}
+    (source,) = _column(rrd, SCENARIO_TEXT, "TextDocument:text", static=True)[1]
+    assert source == [result.scenario.source]
+    (half_sizes,) = _column(rrd, WALLS, "Boxes2D:half_sizes", static=True)[1]
+    assert half_sizes == [pytest.approx([0.5, 2.0])]
+
+
+def _content(path: Path) -> list[tuple[Any, ...]]:
+    """Everything in the recording store except rerun's own row and chunk ids."""
+    rows = []
+    for chunk in RrdReader(path).stream():
+        batch = chunk.to_record_batch()
+        columns = tuple((name, batch.column(name).to_pylist()) for name in batch.schema.names
+                        if name != "rerun.controls.RowId")
+        rows.append((chunk.entity_path, chunk.is_static, columns))
+    return sorted(rows, key=repr)
+
+
+def test_same_run_gives_the_same_recording(result: RunResult, tmp_path: Path, rrd: Path) -> None:
+    again = write_rrd(result, tmp_path / "again.rrd")
+    assert RrdReader(again).recordings() == RrdReader(rrd).recordings()
+    assert _content(again) == _content(rrd)
+
+
+def test_write_is_atomic_and_leaves_no_temporary_files(result: RunResult, tmp_path: Path) -> None:
+    path = tmp_path / "out" / "run.rrd"
+    path.parent.mkdir()
+    path.write_bytes(b"old")
+    write_rrd(result, path)
+    assert [p.name for p in path.parent.iterdir()] == ["run.rrd"]
+    assert RrdReader(path).recordings()
+
+
+def test_interrupted_run_is_readable_and_says_why(tmp_path: Path) -> None:
+    short = Simulation(parse_scenario(TEXT, "t.yaml"), dynamics="ideal", duration=0.5).run()
+    short.status, short.message = "interrupted", "interrupted at t=0.500 s"
+    path = write_rrd(short, tmp_path / "interrupted.rrd")
+    times, texts = _column(path, EVENTS, "TextLog:text")
+    assert texts == [["interrupted at t=0.500 s"]]
+    assert times == pytest.approx([0.5])
+    assert _column(path, EVENTS, "TextLog:level")[1] == [["WARN"]]
+    assert len(_column(path, ROBOTS, "Points2D:positions")[1]) == 51
+    (meta,) = _column(path, METADATA, "TextDocument:text", static=True)[1]
+    assert yaml.safe_load(meta[0])["status"] == "interrupted"
+
+
+def test_run_without_samples_is_readable(result: RunResult, tmp_path: Path) -> None:
+    empty = dataclasses.replace(
+        result, times=result.times[:0], positions=result.positions[:0], velocities=result.velocities[:0],
+        ref_positions=result.ref_positions[:0], region=result.region[:0], active=result.active[:0],
+        metrics={k: v[:0] for k, v in result.metrics.items()}, status="diverged",
+        message="diverged at t=0.000 s: test")
+    path = write_rrd(empty, tmp_path / "empty.rrd")
+    assert _column(path, ROBOTS, "Points2D:positions")[1] == []
+    assert _column(path, EVENTS, "TextLog:level")[1] == [["ERROR"]]
+
+
+def test_inactive_robots_are_grey(result: RunResult, tmp_path: Path) -> None:
+    from swarm_mj.figure import INACTIVE_RGBA, robot_colors
+
+    active = result.active.copy()
+    active[100:, 0] = False  # robot 0 drops out at t = 1.0 s
+    path = write_rrd(dataclasses.replace(result, active=active), tmp_path / "grey.rrd")
+    times, colours = _column(path, ROBOTS, "Points2D:colors")
+    assert times == pytest.approx([0.0, 1.0])
+
+    def packed(rgba: Any) -> int:
+        r, g, b, a = (int(x) for x in rgba)
+        return (r << 24) | (g << 16) | (b << 8) | a
+
+    assert colours[0] == [packed(c) for c in robot_colors(N)]
+    assert colours[1][0] == packed(INACTIVE_RGBA)
+    assert colours[1][1:] == colours[0][1:]
+
+
+def test_blueprint_shows_world_and_metrics_paused(rrd: Path) -> None:
+    reader = RrdReader(rrd)
+    origins, paused = set(), False
+    for chunk in reader.stream(store=reader.blueprints()[0]):
+        batch = chunk.to_record_batch()
+        if "ViewBlueprint:space_origin" in batch.schema.names:
+            origins.update(o[0] for o in batch.column("ViewBlueprint:space_origin").to_pylist())
+        paused |= chunk.entity_path == "/time_panel" and "TimePanelBlueprint:play_state" in batch.schema.names
+    assert {"world", "metrics"} <= origins
+    assert paused
