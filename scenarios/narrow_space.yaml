@@ -29,6 +29,7 @@ simulation:
   timestep: 0.002       # s
   control_period: 0.01  # s
   duration: 31.0        # s
+figure_times: [0.0, 10.0, 20.0, 30.0]  # the paper's Figure 1 (a)-(d)
 expect:
   - inside_fraction >= 0.95 at t=10
   - inside_fraction >= 0.95 at t=20

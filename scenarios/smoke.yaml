@@ -15,6 +15,7 @@ walls:
   - {center: [26.0, 6.0], size: [4.0, 7.0]}
   - {center: [26.0, -6.0], size: [4.0, 7.0]}
 simulation: {timestep: 0.002, control_period: 0.01, duration: 16.0}
+figure_times: [0.0, 6.0, 11.0, 16.0]
 expect:
   - inside_fraction >= 0.9 at t=6
   - inside_fraction >= 0.9 at t=12

@@ -14,8 +14,12 @@ import traceback
 from collections.abc import Sequence
 from pathlib import Path
 from types import FrameType
+from typing import TYPE_CHECKING
 
 from swarm_mj.config import SCENARIO_DIR, Scenario, ScenarioError, load_scenario, scenario_path
+
+if TYPE_CHECKING:
+    from swarm_mj.sim import RunResult
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 
@@ -49,7 +53,24 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", dest="overrides",
                      help="override a scenario value, e.g. --set controller.network=false (repeatable)")
     run.add_argument("--summary", type=Path, metavar="FILE", help="write a JSON summary here")
+    run.add_argument("--rrd", type=Path, metavar="FILE.rrd",
+                     help="write a rerun recording (headless); open it later with 'rerun FILE.rrd'")
+    run.add_argument("--record-every", type=int, default=1, metavar="K",
+                     help="record every K-th control step in the .rrd (default: 1, every step)")
+    run.add_argument("--figure", type=Path, metavar="FILE.png",
+                     help="draw a paper-style figure (4 panels; needs the 'plot' extra)")
+    run.add_argument("--panel-times", type=_float_list, metavar="T1,T2,..",
+                     help="times of the figure's panels, s (default: the scenario's figure_times)")
+    run.add_argument("--save", type=Path, metavar="FILE.npz",
+                     help="save the raw arrays (positions, velocities, region, metrics) for later figures")
     run.add_argument("--quiet", action="store_true", help="no progress on stderr")
+
+    fig = sub.add_parser("figure", help="draw a paper-style figure from a saved run (--save)",
+                         description="Redraw the four-panel figure from a run saved with --save.")
+    fig.add_argument("saved", type=Path, metavar="RUN.npz")
+    fig.add_argument("-o", "--output", type=Path, required=True, metavar="FILE.png")
+    fig.add_argument("--panel-times", type=_float_list, metavar="T1,T2,..",
+                     help="times of the panels, s (default: four evenly spaced)")
 
     model = sub.add_parser("model", help="write a scenario's generated MJCF model",
                            description="Write the MJCF that swarm_mj builds for a scenario.")
@@ -75,6 +96,13 @@ def _seed_list(text: str) -> list[int]:
     if not seeds:
         raise argparse.ArgumentTypeError(f"{text!r} names no seed")
     return seeds
+
+
+def _float_list(text: str) -> list[float]:
+    try:
+        return [float(x) for x in text.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a list of seconds like 10,20,30") from None
 
 
 def _progress(name: str, dynamics: str):  # type: ignore[no-untyped-def]
@@ -148,6 +176,7 @@ def _run_one(args: argparse.Namespace, scenario: Scenario) -> int:
     sc = sim.scenario
     progress = None if args.quiet else _progress(sc.name, sc.simulation.dynamics)
     result = sim.run(progress=progress)
+    _write_outputs(args, result)
     print(f"{sc.name}  seed={sc.seed}  dynamics={sc.simulation.dynamics}  status={result.status}  "
           f"simulated={result.times[-1] if len(result.times) else 0:.2f} s  wall={result.wall_time:.1f} s")
     if result.message:
@@ -163,6 +192,45 @@ def _run_one(args: argparse.Namespace, scenario: Scenario) -> int:
         _write_json(args.summary, result.summary())
     print("PASSED" if result.passed else "FAILED")
     return EXIT_OK if result.passed else EXIT_FAILED
+
+
+def _write_outputs(args: argparse.Namespace, result: RunResult) -> None:
+    """Everything asked for is written even when the run diverged or was interrupted."""
+    if args.save:
+        from swarm_mj.arrays import save_run
+
+        print(f"  saved arrays to {save_run(result, args.save)}")
+    if args.rrd:
+        from swarm_mj.record import write_rrd
+
+        if args.record_every < 1:
+            raise ScenarioError(f"--record-every: {args.record_every} must be >= 1")
+        print(f"  wrote recording {write_rrd(result, args.rrd, args.record_every)}")
+    if args.figure:
+        from swarm_mj.figure import draw_figure
+
+        times = args.panel_times or result.scenario.figure_times or None
+        if times:
+            end = float(result.times[-1]) if len(result.times) else 0.0
+            times = [t for t in times if t <= end] or None  # a shortened run draws what it has
+        try:
+            print(f"  drew figure {draw_figure(result, args.figure, times)}")
+        except (RuntimeError, ValueError) as err:
+            raise ScenarioError(f"--figure: {err}") from None
+
+
+def cmd_figure(args: argparse.Namespace) -> int:
+    from swarm_mj.arrays import load_run
+    from swarm_mj.figure import draw_figure
+
+    if not args.saved.is_file():
+        raise ScenarioError(f"{args.saved}: no such saved run")
+    try:
+        run = load_run(args.saved)
+        print(f"drew figure {draw_figure(run, args.output, args.panel_times)}")
+    except (RuntimeError, ValueError) as err:
+        raise ScenarioError(f"{args.saved}: {err}") from None
+    return EXIT_OK
 
 
 def cmd_model(args: argparse.Namespace) -> int:
@@ -196,7 +264,8 @@ def cmd_list(args: argparse.Namespace) -> int:
 
 def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
-    handlers = {"run": cmd_run, "model": cmd_model, "validate": cmd_validate, "list": cmd_list}
+    handlers = {"run": cmd_run, "model": cmd_model, "validate": cmd_validate, "list": cmd_list,
+                "figure": cmd_figure}
     try:
         return handlers[args.command](args)
     except ScenarioError as err:

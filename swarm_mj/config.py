@@ -189,6 +189,7 @@ class Scenario:
         plant: Unknown dynamics and disturbance.
         simulation: Time stepping and physics.
         expect: Checks, e.g. ``inside_fraction >= 0.95 at t=10`` (see :mod:`swarm_mj.expectations`).
+        figure_times: Times of the four panels of ``--figure``, s (default: evenly spaced).
     """
 
     name: str = ""
@@ -203,6 +204,7 @@ class Scenario:
     plant: PlantConfig = PlantConfig()
     simulation: SimulationConfig = SimulationConfig()
     expect: tuple[str, ...] = ()
+    figure_times: tuple[float, ...] = ()
     source: str = field(default="", compare=False)
     """The YAML text this scenario was loaded from (recorded in summaries)."""
 
