@@ -17,9 +17,9 @@ walls:
 simulation: {timestep: 0.002, control_period: 0.01, duration: 16.0}
 figure_times: [0.0, 6.0, 11.0, 16.0]
 expect:
-  - inside_fraction >= 0.9 at t=6
-  - inside_fraction >= 0.9 at t=12
-  - inside_fraction >= 0.9 at t=16
+  - inside_fraction >= 0.95 at t=6
+  - inside_fraction >= 0.95 at t=12
+  - inside_fraction >= 0.95 at t=16
   - robot_wall_contacts == 0 always
   - wall_penetrations == 0 always
   - robot_robot_contacts == 0 after t=2

@@ -351,6 +351,8 @@ def _validate(s: Scenario, conv: _Converter) -> None:
     for path, value in positive:
         _require(value > 0 and math.isfinite(value), conv, path,
                  f"{value!r} must be a positive finite number")
+    _require(s.controller.shape_speed_max > 0, conv, ("controller", "shape_speed_max"),
+             f"{s.controller.shape_speed_max!r} must be > 0 (.inf for no bound)")
     _require(s.controller.shape_accel_max > 0, conv, ("controller", "shape_accel_max"),
              f"{s.controller.shape_accel_max!r} must be > 0 (.inf for no bound)")
     for name in ("k_g", "k_v", "beta", "k_q", "gamma", "k_F", "apf_c"):

@@ -5,13 +5,28 @@ the control input and the next state and mutates nothing. The only state is the 
 
 Control law (eq. 20), per robot i::
 
-    u_i = -k_v e_is - Phi_i^T phi(mu_i) - sat(k_g grad G_i) - k_q grad Psi_i
+    u_i = -k_v e_is - Phi_i^T phi(mu_i) - k_g grad G_i - k_q grad Psi_i
 
 with e_is = e_iv + beta e_ivr (eq. 13-15), the region potential gradient grad G_i (eq. 5-7), the
 APF gradient grad Psi_i over the neighbour set (eq. 9-12), and the RBF network (eq. 18-19) whose
 weights follow the adaptive law (eq. 21)::
 
     dPhi_i/dt = gamma [phi(mu_i) e_is^T (d_i + beta) - k_F Phi_i]
+
+How the shape term enters is a choice (``shape_mode``):
+
+- ``"force"`` is eq. (20) as written, with |k_g grad G_i| bounded by ``shape_accel_max``.
+- ``"velocity"`` (the default) turns the bounded shape term into a velocity offset inside the
+  region-tracking error (eq. 14)::
+
+      v_is  = -sat(k_g grad G_i)          (|v_is| <= shape_speed_max)
+      e_ivr = v_i - v_r - v_is
+
+  so that u_i still holds the term k_v beta v_is (a bounded shape action), but the adaptive law no
+  longer learns to cancel it: with the paper's leakage the network settles into a velocity-feedback
+  gain ||phi||^2 (d_i + beta) / k_F, and in ``"force"`` mode that gain also brakes every robot that
+  the shape term pulls toward the region. Inside the region grad G_i = 0 and both modes are exactly
+  eq. (20)-(21). The README has the study behind this choice.
 
 Decisions the paper leaves open are fields of :class:`ControllerParams`; see the README for the
 evidence behind the defaults.
@@ -21,7 +36,7 @@ from __future__ import annotations
 
 import itertools
 from dataclasses import dataclass
-from typing import NamedTuple
+from typing import Literal, NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
@@ -31,6 +46,7 @@ from swarm_mj.neighbors import neighbor_pairs
 
 FloatArray = NDArray[np.float64]
 BoolArray = NDArray[np.bool_]
+ShapeMode = Literal["velocity", "force"]
 
 
 @dataclass(frozen=True)
@@ -38,16 +54,20 @@ class ControllerParams:
     """Gains and design choices of the control law.
 
     Attributes:
-        k_g: Region gain of eq. (7); 1/s^2 with unit-gradient scaling. Paper: 1.4.
+        k_g: Region gain of eq. (7). Paper: 1.4.
         k_v: Velocity-consensus gain of eq. (15), 1/s. Paper: 1.3.
         beta: Weight of the region-tracking error in eq. (15). Paper: 0.8.
         k_q: APF gain of eq. (12). Paper: 2.
-        gamma: Adaptation rate of eq. (21). Paper: 1.
+        gamma: Adaptation rate of eq. (21). Paper: 1; the default 100 lets the network react
+            within ~0.02 s, before robots with the paper's f_i and start speeds run away.
         k_F: Leakage of eq. (21), 1/s. Paper: 0.5.
         apf_c: APF constant c of eq. (9), m^4/s^2 (so that k_q grad Psi is an acceleration).
             Not given by the paper.
         detection_range: Detection range d of §3.2, m. Not given by the paper.
-        shape_accel_max: Bound on |k_g grad G_i|, m/s^2; ``inf`` applies eq. (7) unbounded.
+        shape_mode: ``"velocity"`` or ``"force"`` (eq. 20 as written); see the module docstring.
+        shape_speed_max: Bound on |v_is| in ``"velocity"`` mode, m/s.
+        shape_accel_max: Bound on |k_g grad G_i| in ``"force"`` mode, m/s^2; ``inf`` applies
+            eq. (7) unbounded.
         objective_scale: Scaling of the shape objective functions (see :mod:`swarm_mj.regions`).
         min_distance: Distances below this are treated as this in the APF, m; keeps eq. (9)
             finite if two robots ever coincide.
@@ -62,16 +82,18 @@ class ControllerParams:
     k_v: float = 1.3
     beta: float = 0.8
     k_q: float = 2.0
-    gamma: float = 1.0
+    gamma: float = 100.0
     k_F: float = 0.5
-    apf_c: float = 0.5
+    apf_c: float = 4.0
     detection_range: float = 1.5
+    shape_mode: ShapeMode = "velocity"
+    shape_speed_max: float = 2.5
     shape_accel_max: float = 4.0
-    objective_scale: regions.ObjectiveScale = "unit_gradient"
+    objective_scale: regions.ObjectiveScale = "paper"
     min_distance: float = 0.05
-    rbf_neighbor_levels: tuple[float, ...] = (-4.0, 0.0, 4.0)
-    rbf_tracking_levels: tuple[float, ...] = (-6.0, -3.0, 0.0, 3.0, 6.0)
-    rbf_width: float = 3.0
+    rbf_neighbor_levels: tuple[float, ...] = (-6.0, 0.0, 6.0)
+    rbf_tracking_levels: tuple[float, ...] = (-9.0, -6.0, -3.0, 0.0, 3.0, 6.0, 9.0)
+    rbf_width: float = 6.0
     network: bool = True
 
 
@@ -135,13 +157,23 @@ def initial_state(params: ControllerParams, n_robots: int) -> ControllerState:
     return ControllerState(weights=np.zeros((n_robots, n, 2)))
 
 
+def _bounded(x: FloatArray, bound: float) -> FloatArray:
+    """Scale each row of x (N, 2) down to norm <= bound, keeping its direction."""
+    if not np.isfinite(bound):
+        return x
+    norm = np.linalg.norm(x, axis=1, keepdims=True)
+    return x * np.minimum(1.0, bound / np.maximum(norm, 1e-300))
+
+
 def shape_term(params: ControllerParams, shape: regions.Shape, rel: FloatArray) -> FloatArray:
-    """Region-shape control u_i^s = -k_g grad G_i (eq. 5-7), bounded in magnitude, (N, 2)."""
-    u = -params.k_g * regions.potential_gradient(shape, rel, params.objective_scale)
-    if np.isfinite(params.shape_accel_max):
-        norm = np.linalg.norm(u, axis=1, keepdims=True)
-        u = u * np.minimum(1.0, params.shape_accel_max / np.maximum(norm, 1e-300))
-    return u
+    """Bounded region-shape term -k_g grad G_i (eq. 5-7), (N, 2).
+
+    In ``"force"`` mode this is u_i^s of eq. (7) in m/s^2, bounded by ``shape_accel_max``; in
+    ``"velocity"`` mode it is the velocity offset v_is in m/s, bounded by ``shape_speed_max``.
+    """
+    raw = -params.k_g * regions.potential_gradient(shape, rel, params.objective_scale)
+    bound = params.shape_speed_max if params.shape_mode == "velocity" else params.shape_accel_max
+    return _bounded(raw, bound)
 
 
 def apf_term(
@@ -213,10 +245,14 @@ def step(
     li, lj = neighbor_pairs(p, params.detection_range)
 
     e_v, e_vr, degree = velocity_errors(params, v, obs.ref_velocity, li, lj)
+    shape = shape_term(params, obs.shape, p - obs.ref_position[None, :])  # (N_a, 2)
+    if params.shape_mode == "velocity":
+        e_vr = e_vr - shape  # eq. (14) about v_r + v_is
     e_s = e_v + params.beta * e_vr  # eq. (15), (N_a, 2)
 
     u = -params.k_v * e_s
-    u += shape_term(params, obs.shape, p - obs.ref_position[None, :])
+    if params.shape_mode == "force":
+        u += shape
     u += apf_term(params, p, li, lj)
 
     weights = state.weights[idx]  # (N_a, n, 2)

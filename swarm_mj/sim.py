@@ -75,6 +75,18 @@ class RunResult:
         """True when the run completed and every expectation held."""
         return self.status == "completed" and all(c.passed for c in self.checks)
 
+    def window_means(self, window: float = 5.0) -> dict[str, list[float]]:
+        """Mean of every metric over consecutive windows [0, w), [w, 2w), ... of simulated time."""
+        if len(self.times) == 0:
+            return {}
+        bins = np.floor(self.times / window + 1e-9).astype(np.int64)
+        counts = np.bincount(bins)
+        keep = counts > 0
+        return {
+            name: (np.bincount(bins, weights=series)[keep] / counts[keep]).round(6).tolist()
+            for name, series in self.metrics.items()
+        }
+
     def summary(self) -> dict[str, Any]:
         """A JSON-ready summary: enough to repeat the run (scenario text, seed, versions)."""
         from swarm_mj import __version__
@@ -96,6 +108,7 @@ class RunResult:
                 for c in self.checks
             ],
             "final_metrics": final,
+            "window_means": self.window_means(),
             "versions": {"swarm_mj": __version__, "mujoco": mujoco.__version__, "numpy": np.__version__},
             "scenario_text": self.scenario.source,
         }

@@ -30,15 +30,29 @@ def test_robot_at_rest_inside_alone_gets_no_control():
     np.testing.assert_array_equal(out.u, 0.0)
 
 
-def test_robot_outside_is_pulled_toward_the_region_with_bounded_shape_force():
+def test_robot_outside_is_pulled_toward_the_region_with_bounded_shape_action():
     far = [[0.0, 40.0]]
-    out, _ = _step(PARAMS, _obs(far, [[0.0, 0.0]]))
-    assert out.u[0, 0] == 0.0 and out.u[0, 1] < 0.0
-    assert np.linalg.norm(out.u[0]) <= PARAMS.shape_accel_max + 1e-12
-    unbounded = replace(PARAMS, shape_accel_max=np.inf)
+    force = replace(PARAMS, shape_mode="force", network=False)
+    out, _ = _step(force, _obs(far, [[0.0, 0.0]]))
+    assert out.u[0, 0] == 0.0 and out.u[0, 1] == -force.shape_accel_max
+    unbounded = replace(force, shape_accel_max=np.inf)
     out2, _ = _step(unbounded, _obs(far, [[0.0, 0.0]]))
-    # eq. (6)-(7) with unit-gradient scaling: k_g (d^2 - r^2)/(2r) * d / r
-    assert out2.u[0, 1] == -PARAMS.k_g * (40.0**2 - 25.0) / 10.0 * 40.0 / 5.0
+    # eq. (6)-(8) in the paper's scaling: grad G = (d^2 - r^2) * 2 (p - p_r)
+    assert out2.u[0, 1] == -PARAMS.k_g * (40.0**2 - 25.0) * 2 * 40.0
+    # velocity mode: the offset v_is enters e_ivr, so at rest u = k_v beta v_is, |v_is| = bound
+    velocity = replace(PARAMS, network=False)
+    out3, _ = _step(velocity, _obs(far, [[0.0, 0.0]]))
+    np.testing.assert_allclose(out3.e_s[0], [0.0, PARAMS.beta * PARAMS.shape_speed_max])
+    np.testing.assert_allclose(out3.u[0], [0.0, -PARAMS.k_v * PARAMS.beta * PARAMS.shape_speed_max])
+
+
+def test_velocity_mode_is_eq_20_inside_the_region():
+    p, v = [[1.0, -2.0], [3.0, 0.5]], [[0.3, -0.2], [1.0, 1.0]]
+    state = ctl.ControllerState(np.random.default_rng(9).normal(size=(2, len(ctl.rbf_centres(PARAMS)), 2)))
+    a, sa = _step(PARAMS, _obs(p, v), state)
+    b, sb = _step(replace(PARAMS, shape_mode="force"), _obs(p, v), state)
+    np.testing.assert_array_equal(a.u, b.u)
+    np.testing.assert_array_equal(sa.weights, sb.weights)
 
 
 def test_apf_repels_symmetrically_within_detection_range_only():
@@ -54,7 +68,7 @@ def test_apf_repels_symmetrically_within_detection_range_only():
 
 
 def test_velocity_consensus_error_matches_eq_13_to_15():
-    p = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [4.0, 4.0]]
+    p = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [3.0, 3.0]]  # all inside the circle
     v = [[1.0, 0.0], [0.0, 2.0], [-1.0, 0.5], [3.0, 3.0]]
     v_r = np.array([0.5, 0.5])
     out, _ = _step(PARAMS, _obs(p, v, v_r=v_r))
@@ -81,7 +95,7 @@ def test_permuting_robots_permutes_the_output():
 
 def test_adaptive_law_eq_21_one_euler_step():
     params = PARAMS
-    obs = _obs([[7.0, 0.0]], [[2.0, -1.0]])
+    obs = _obs([[2.0, 0.0]], [[2.0, -1.0]])  # inside: no shape term
     centres = ctl.rbf_centres(params)
     w0 = np.random.default_rng(5).normal(size=(1, len(centres), 2))
     out, new = ctl.step(params, centres, ctl.ControllerState(w0), obs, 0.01)

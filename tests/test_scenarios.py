@@ -31,7 +31,7 @@ def test_smoke_passes_its_expectations(dynamics, tmp_path):
 
 def test_smoke_fails_when_its_expectation_cannot_hold(tmp_path):
     text = (ROOT / "scenarios" / "smoke.yaml").read_text().replace(
-        "inside_fraction >= 0.9 at t=16", "inside_fraction >= 0.9 at t=0.5")
+        "inside_fraction >= 0.95 at t=16", "inside_fraction >= 0.95 at t=0.5")
     bad = tmp_path / "smoke_early.yaml"
     bad.write_text(text)
     assert main(["run", str(bad), "--quiet"]) == 1
