@@ -162,6 +162,9 @@ def _run_seeds(args: argparse.Namespace, scenario: Scenario) -> int:
           "values are the worst observed)")
     for row in [header, *rows]:
         print("  ".join(cell.ljust(w) for cell, w in zip(row, widths, strict=True)))
+    for seed, summary in zip(args.seeds, summaries, strict=True):
+        if summary["message"]:
+            print(f"  seed {seed}: {summary['message']}")
     passed = sum(r[-1] == "PASS" for r in rows)
     print(f"{passed}/{len(rows)} seeds passed")
     if args.summary:

@@ -55,11 +55,13 @@ class ControllerParams:
 
     Attributes:
         k_g: Region gain of eq. (7). Paper: 1.4.
-        k_v: Velocity-consensus gain of eq. (15), 1/s. Paper: 1.3.
+        k_v: Velocity-consensus gain of eq. (15), 1/s. Paper: 1.3; the default 10 gives the
+            immediate velocity feedback (k_v beta = 8 1/s) that the paper's f_i needs at the
+            approach speeds, which the network (time constant 1 / (gamma k_F) = 2 s) cannot supply
+            in the first tenths of a second.
         beta: Weight of the region-tracking error in eq. (15). Paper: 0.8.
         k_q: APF gain of eq. (12). Paper: 2.
-        gamma: Adaptation rate of eq. (21). Paper: 1; the default 100 lets the network react
-            within ~0.02 s, before robots with the paper's f_i and start speeds run away.
+        gamma: Adaptation rate of eq. (21). Paper: 1.
         k_F: Leakage of eq. (21), 1/s. Paper: 0.5.
         apf_c: APF constant c of eq. (9), m^4/s^2 (so that k_q grad Psi is an acceleration).
             Not given by the paper.
@@ -79,15 +81,15 @@ class ControllerParams:
     """
 
     k_g: float = 1.4
-    k_v: float = 1.3
+    k_v: float = 10.0
     beta: float = 0.8
     k_q: float = 2.0
-    gamma: float = 100.0
+    gamma: float = 1.0
     k_F: float = 0.5
     apf_c: float = 4.0
     detection_range: float = 1.5
     shape_mode: ShapeMode = "velocity"
-    shape_speed_max: float = 2.5
+    shape_speed_max: float = 2.0
     shape_accel_max: float = 4.0
     objective_scale: regions.ObjectiveScale = "paper"
     min_distance: float = 0.05

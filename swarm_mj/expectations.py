@@ -30,6 +30,8 @@ METRICS: dict[str, str] = {
     "consensus_error": "RMS over live robots of |e_is| (eq. 15), m/s",
     "weight_norm": "Frobenius norm of all RBF weights, ||Phi_hat||",
     "estimation_error": "RMS over live robots of |Phi_hat^T phi - f_i|, m/s^2",
+    "estimation_error_isolated": "the same over robots with no neighbour (NaN if none), m/s^2",
+    "saturated_fraction": "fraction of live robots whose actuator force is at its limit on an axis",
 }
 
 _OPS: dict[str, Callable[[NDArray[np.float64], float], NDArray[np.bool_]]] = {

@@ -80,19 +80,21 @@ class RunResult:
         if len(self.times) == 0:
             return {}
         bins = np.floor(self.times / window + 1e-9).astype(np.int64)
-        counts = np.bincount(bins)
-        keep = counts > 0
-        return {
-            name: (np.bincount(bins, weights=series)[keep] / counts[keep]).round(6).tolist()
-            for name, series in self.metrics.items()
-        }
+        out = {}
+        for name, series in self.metrics.items():
+            finite = np.isfinite(series)  # NaN marks a sample where the metric is undefined
+            counts = np.bincount(bins[finite], minlength=bins[-1] + 1)
+            sums = np.bincount(bins[finite], weights=series[finite], minlength=bins[-1] + 1)
+            means = np.where(counts > 0, sums / np.maximum(counts, 1), np.nan)
+            out[name] = [_json_number(x) for x in means]
+        return out
 
     def summary(self) -> dict[str, Any]:
         """A JSON-ready summary: enough to repeat the run (scenario text, seed, versions)."""
         from swarm_mj import __version__
 
         sim = self.scenario.simulation
-        final = {k: float(v[-1]) for k, v in self.metrics.items()} if len(self.times) else {}
+        final = {k: _json_number(v[-1]) for k, v in self.metrics.items()} if len(self.times) else {}
         return {
             "scenario": self.scenario.name,
             "seed": self.scenario.seed,
@@ -112,6 +114,16 @@ class RunResult:
             "versions": {"swarm_mj": __version__, "mujoco": mujoco.__version__, "numpy": np.__version__},
             "scenario_text": self.scenario.source,
         }
+
+
+def _json_number(x: float) -> float | None:
+    """A metric value for JSON: rounded, and None where undefined (JSON has no NaN)."""
+    return round(float(x), 6) if np.isfinite(x) else None
+
+
+def _rms_norm(x: FloatArray) -> float:
+    """RMS of the row norms of x (K, 2); NaN when K = 0 (a mean over no robot)."""
+    return float(np.sqrt(np.mean(np.sum(x**2, axis=1)))) if len(x) else float("nan")
 
 
 class Simulation:
@@ -211,6 +223,9 @@ class Simulation:
             "consensus_error": float(np.sqrt(np.mean(np.sum(out.e_s[live] ** 2, axis=1)))),
             "weight_norm": float(np.linalg.norm(self.state.weights)),
             "estimation_error": float(np.sqrt(np.mean(np.sum(f_err**2, axis=1)))),
+            "estimation_error_isolated": _rms_norm(f_err[out.degree[live] == 0]),
+            "saturated_fraction": float(np.mean(np.any(
+                np.abs(self.scenario.robots.mass * out.u[live]) >= self.scenario.robots.force_limit, axis=1))),
         }
 
     def _divergence(self, t: float, p: FloatArray, v: FloatArray) -> str:
@@ -218,8 +233,15 @@ class Simulation:
         speed = np.linalg.norm(v, axis=1)
         bad = np.flatnonzero(~np.isfinite(speed) | ~np.all(np.isfinite(p), axis=1) | (speed > limit))
         for warning, text in _WARNINGS:
-            if self.data.warning[int(warning)].number > 0:
-                return f"diverged at t={t:.3f} s: {text}"
+            stat = self.data.warning[int(warning)]
+            if stat.number > 0:
+                where = ""
+                if warning == mujoco.mjtWarning.mjWARN_BADQACC:
+                    robot = np.flatnonzero(np.any(self.index.dof == stat.lastinfo, axis=1))
+                    where = f" at robot {robot[0]}" if len(robot) else ""
+                return (f"diverged at t={t:.3f} s: {text}{where} (MuJoCo then resets the state; the "
+                        "recording stops at the last good sample); likely cause: the unknown dynamics "
+                        "f_i outgrew the control authority")
         if len(bad) == 0:
             return ""
         robots = ", ".join(str(k) for k in bad[:5]) + (" ..." if len(bad) > 5 else "")
@@ -250,6 +272,9 @@ class Simulation:
         contacts = [0, 0]
         started = wallclock.perf_counter()
         last_report = started
+        # MuJoCo prints warnings to stderr by default; the run reports them in its own message.
+        previous_handler = mujoco.get_mju_user_warning()
+        mujoco.set_mju_user_warning(lambda text: None)
         try:
             for k in range(n_steps + 1):
                 t = k * dt
@@ -291,6 +316,8 @@ class Simulation:
         except KeyboardInterrupt:
             status = "interrupted"
             message = f"interrupted at t={times[-1] if times else 0.0:.3f} s"
+        finally:
+            mujoco.set_mju_user_warning(previous_handler)
         wall = wallclock.perf_counter() - started
         n = sc.robots.count
         result = RunResult(
