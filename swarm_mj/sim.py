@@ -212,6 +212,8 @@ class Simulation:
         i, j = neighbor_pairs(pl, metric_range)
         min_distance = float(np.min(np.linalg.norm(pl[i] - pl[j], axis=1))) if len(i) else metric_range
         f_err = out.f_hat[live] - self.plant.f(vl)
+        robots = self.scenario.robots
+        force = robots.mass * out.u[live]  # what the motors are asked for, N
         return {
             "inside_fraction": float(np.mean(regions.inside(shape, rel, INSIDE_TOLERANCE))),
             "max_violation": float(np.max(regions.violation(shape, rel))),
@@ -224,8 +226,7 @@ class Simulation:
             "weight_norm": float(np.linalg.norm(self.state.weights)),
             "estimation_error": float(np.sqrt(np.mean(np.sum(f_err**2, axis=1)))),
             "estimation_error_isolated": _rms_norm(f_err[out.degree[live] == 0]),
-            "saturated_fraction": float(np.mean(np.any(
-                np.abs(self.scenario.robots.mass * out.u[live]) >= self.scenario.robots.force_limit, axis=1))),
+            "saturated_fraction": float(np.mean(np.any(np.abs(force) >= robots.force_limit, axis=1))),
         }
 
     def _divergence(self, t: float, p: FloatArray, v: FloatArray) -> str:
