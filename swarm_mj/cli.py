@@ -61,6 +61,8 @@ def _parser() -> argparse.ArgumentParser:
                      help="draw a paper-style figure (4 panels; needs the 'plot' extra)")
     run.add_argument("--panel-times", type=_float_list, metavar="T1,T2,..",
                      help="times of the figure's panels, s (default: the scenario's figure_times)")
+    run.add_argument("--video", type=Path, metavar="FILE.mp4",
+                     help="write a short top-down video (needs the 'video' extra)")
     run.add_argument("--save", type=Path, metavar="FILE.npz",
                      help="save the raw arrays (positions, velocities, region, metrics) for later figures")
     run.add_argument("--quiet", action="store_true", help="no progress on stderr")
@@ -220,6 +222,13 @@ def _write_outputs(args: argparse.Namespace, result: RunResult) -> None:
             print(f"  drew figure {draw_figure(result, args.figure, times)}")
         except (RuntimeError, ValueError) as err:
             raise ScenarioError(f"--figure: {err}") from None
+    if args.video:
+        from swarm_mj.video import write_video
+
+        try:
+            print(f"  wrote video {write_video(result, args.video)}")
+        except (RuntimeError, ValueError) as err:
+            raise ScenarioError(f"--video: {err}") from None
 
 
 def cmd_figure(args: argparse.Namespace) -> int:

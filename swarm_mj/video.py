@@ -1,0 +1,115 @@
+"""A short top-down video of a run, headless.
+
+Frames are drawn directly with numpy (discs, boxes and boundary dots into an RGB array), which is
+10-100x faster than rendering the MuJoCo scene offscreen (see NOTES), and encoded with the ffmpeg
+binary that the optional ``imageio-ffmpeg`` package ships in its wheel (``pip install
+'swarm_mj[video]'``). The view follows the reference point with a fixed span, so robots keep their
+size on screen.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from swarm_mj.arrays import temporary_sibling
+from swarm_mj.figure import INACTIVE_RGBA, WALL_RGBA, region_boundaries, robot_colors
+
+FloatArray = NDArray[np.float64]
+
+FRAME_SIZE = 640  # px, square; a multiple of 16 as H.264 prefers
+BACKGROUND = (255, 255, 255)
+BOUNDARY_DOTS = 400  # samples of each boundary ellipse per frame
+MIN_ROBOT_PIXELS = 2  # px radius, so that small robots stay visible
+
+
+def _view_span(result: Any) -> float:
+    """Side of the square view, m: everything the swarm and the region reach around p_r, plus 10%."""
+    rel = result.positions - result.ref_positions[:, None, :]  # (T, N, 2)
+    reach = max(float(np.max(np.abs(rel))), float(np.max(result.region[:, :2])))
+    return 2.2 * reach
+
+
+def _disc_offsets(radius_px: int) -> NDArray[np.int64]:
+    r = max(radius_px, MIN_ROBOT_PIXELS)
+    dy, dx = np.mgrid[-r : r + 1, -r : r + 1]
+    keep = dx * dx + dy * dy <= r * r
+    return np.stack([dy[keep], dx[keep]], axis=1)  # (K, 2)
+
+
+def _stamp(frame: NDArray[np.uint8], rows: NDArray[np.int64], cols: NDArray[np.int64],
+           colors: NDArray[np.uint8]) -> None:
+    inside = (rows >= 0) & (rows < frame.shape[0]) & (cols >= 0) & (cols < frame.shape[1])
+    frame[rows[inside], cols[inside]] = colors[inside]
+
+
+def write_video(result: Any, path: str | Path, fps: int = 20, speedup: float = 2.0) -> Path:
+    """Write an MP4 of the run (or a run loaded with :func:`swarm_mj.arrays.load_run`).
+
+    Args:
+        result: The run.
+        path: Output ``.mp4``.
+        fps: Frames per second of the video.
+        speedup: Simulated seconds per video second.
+
+    Raises:
+        RuntimeError: imageio-ffmpeg is not installed.
+        ValueError: The run has no samples.
+    """
+    try:
+        import imageio_ffmpeg
+    except ImportError as exc:
+        raise RuntimeError("the video needs imageio-ffmpeg: pip install 'swarm_mj[video]'") from exc
+    times = np.asarray(result.times)
+    if len(times) == 0:
+        raise ValueError("the run has no samples to draw")
+    frame_times = np.arange(times[0], times[-1] + 1e-9, speedup / fps)
+    samples = np.minimum(np.searchsorted(times, frame_times), len(times) - 1)
+    span = _view_span(result)
+    scale = FRAME_SIZE / span  # px per m
+    n = result.positions.shape[1]
+    colors = robot_colors(n)[:, :3]
+    grey = np.array(INACTIVE_RGBA[:3], dtype=np.uint8)
+    disc = _disc_offsets(int(round(result.scenario.robots.radius * scale)))
+    outer, inner, has_inner = region_boundaries(result.region, result.ref_positions, BOUNDARY_DOTS)
+
+    def to_px(xy: FloatArray, centre: FloatArray) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
+        col = np.round((xy[..., 0] - centre[0]) * scale + FRAME_SIZE / 2).astype(np.int64)
+        row = np.round(FRAME_SIZE / 2 - (xy[..., 1] - centre[1]) * scale).astype(np.int64)
+        return row, col
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = temporary_sibling(path).with_suffix(".mp4")
+    writer = imageio_ffmpeg.write_frames(str(tmp), (FRAME_SIZE, FRAME_SIZE), fps=fps, macro_block_size=16)
+    writer.send(None)  # start the encoder
+    try:
+        for k in samples:
+            centre = result.ref_positions[k]
+            frame = np.empty((FRAME_SIZE, FRAME_SIZE, 3), dtype=np.uint8)
+            frame[:] = BACKGROUND
+            for wall in result.scenario.walls:
+                (r0, c0) = to_px(np.array(wall.center) + [-wall.size[0] / 2, wall.size[1] / 2], centre)
+                (r1, c1) = to_px(np.array(wall.center) + [wall.size[0] / 2, -wall.size[1] / 2], centre)
+                frame[max(r0, 0) : max(r1, 0), max(c0, 0) : max(c1, 0)] = WALL_RGBA[:3]
+            boundary = [outer[k]] + ([inner[k]] if has_inner[k] else [])
+            for curve in boundary:
+                rows, cols = to_px(curve, centre)
+                _stamp(frame, rows, cols, np.zeros((len(rows), 3), dtype=np.uint8))
+            rows, cols = to_px(result.positions[k], centre)  # (N,)
+            robot_rgb = np.where(result.active[k][:, None], colors, grey)
+            disc_rows = (rows[:, None] + disc[None, :, 0]).ravel()
+            disc_cols = (cols[:, None] + disc[None, :, 1]).ravel()
+            _stamp(frame, disc_rows, disc_cols, np.repeat(robot_rgb, len(disc), axis=0))
+            writer.send(np.ascontiguousarray(frame))
+        writer.close()
+        os.replace(tmp, path)
+    except BaseException:
+        writer.close()
+        tmp.unlink(missing_ok=True)
+        raise
+    return path
