@@ -285,6 +285,9 @@ def main(argv: Sequence[str] | None = None) -> int:
             traceback.print_exc()
         print(f"swarm-mj: error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    except KeyboardInterrupt:  # outside the step loop (while loading or building): nothing to keep
+        print("swarm-mj: interrupted", file=sys.stderr)
+        return EXIT_FAILED
 
 
 def _sigterm(signum: int, frame: FrameType | None) -> None:

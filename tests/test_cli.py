@@ -1,0 +1,51 @@
+"""The command line as a user drives it: a real process, real signals."""
+
+from __future__ import annotations
+
+import json
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def _start(*args: str) -> subprocess.Popen[str]:
+    return subprocess.Popen([sys.executable, "-m", "swarm_mj", *args], cwd=ROOT, text=True,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
+def test_signal_stops_the_run_and_keeps_its_outputs(tmp_path, sig):
+    rrd, summary = tmp_path / "run.rrd", tmp_path / "run.json"
+    proc = _start("run", "narrow_space", "--rrd", str(rrd), "--summary", str(summary))
+    deadline = time.monotonic() + 120
+    assert proc.stderr is not None
+    line = proc.stderr.readline()  # the first progress line: the step loop is running
+    while "t=" not in line and time.monotonic() < deadline and line:
+        line = proc.stderr.readline()
+    assert "t=" in line, "no progress line before the deadline"
+    proc.send_signal(sig)
+    out, err = proc.communicate(timeout=120)
+    assert proc.returncode == 1, err
+    assert "Traceback" not in err
+    doc = json.loads(summary.read_text())
+    assert doc["status"] == "interrupted" and not doc["passed"]
+    assert 0 < doc["simulated_time"] < 31.0
+    from rerun.chunk import RrdReader
+
+    entities = {chunk.entity_path for store in RrdReader(rrd).recordings()
+                for chunk in RrdReader(rrd).stream(store=store)}
+    assert "/world/robots" in entities
+
+
+def test_help_explains_every_command():
+    out = subprocess.run([sys.executable, "-m", "swarm_mj", "run", "--help"], cwd=ROOT, text=True,
+                         capture_output=True, check=True).stdout
+    for flag in ("--dynamics", "--seed", "--seeds", "--duration", "--summary", "--rrd", "--figure",
+                 "--video", "--save", "--set", "--quiet"):
+        assert flag in out
