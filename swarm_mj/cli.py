@@ -84,6 +84,11 @@ def _parser() -> argparse.ArgumentParser:
     val.add_argument("scenarios", nargs="+", metavar="SCENARIO")
 
     sub.add_parser("list", help="list the shipped scenarios", description="List shipped scenarios.")
+
+    again = sub.add_parser("rerun-from", help="repeat a run from its --summary JSON and compare",
+                           description="Repeat the run(s) a summary describes (scenario text, seed, "
+                           "dynamics, duration, --set overrides) and check the final metrics match.")
+    again.add_argument("summary_file", type=Path, metavar="SUMMARY.json")
     return p
 
 
@@ -152,7 +157,7 @@ def _run_seeds(args: argparse.Namespace, scenario: Scenario) -> int:
     rows, summaries = [], []
     for seed in args.seeds:
         result = run_scenario(scenario, dynamics=args.dynamics, seed=seed, duration=args.duration)
-        summaries.append(result.summary())
+        summaries.append(_summary(result, args))
         cells = ["-" if c.observed is None else f"{c.observed:.3g}{'' if c.passed else '!'}"
                  for c in result.checks]
         rows.append([str(seed), result.status, *cells, "PASS" if result.passed else "FAIL"])
@@ -194,9 +199,52 @@ def _run_one(args: argparse.Namespace, scenario: Scenario) -> int:
             observed = f"{c.observed:.4g} at t={c.observed_time:.2f} s"
         print(f"  {'PASS' if c.passed else 'FAIL'}  {c.expectation.text:<{width}}  worst: {observed}")
     if args.summary:
-        _write_json(args.summary, result.summary())
+        _write_json(args.summary, _summary(result, args))
     print("PASSED" if result.passed else "FAILED")
     return EXIT_OK if result.passed else EXIT_FAILED
+
+
+def _summary(result: RunResult, args: argparse.Namespace) -> dict[str, object]:
+    """The run's summary plus what the command line changed, so rerun-from can repeat it."""
+    doc = result.summary()
+    doc["overrides"] = _overrides(args.overrides)
+    doc["duration"] = result.scenario.simulation.duration
+    return doc
+
+
+def cmd_rerun_from(args: argparse.Namespace) -> int:
+    """Repeat a run from its JSON summary alone and check that it gives the same final metrics."""
+    from swarm_mj.config import parse_scenario
+    from swarm_mj.sim import run_scenario
+
+    try:
+        doc = json.loads(args.summary_file.read_text())
+    except FileNotFoundError:
+        raise ScenarioError(f"{args.summary_file}: no such summary file") from None
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
+        raise ScenarioError(f"{args.summary_file}: not a JSON summary ({err})") from None
+    docs = doc if isinstance(doc, list) else [doc]
+    keys = ("scenario_text", "seed", "dynamics", "duration", "final_metrics")
+    same = 0
+    for k, entry in enumerate(docs):
+        missing = [key for key in keys if not isinstance(entry, dict) or key not in entry]
+        if missing:
+            raise ScenarioError(f"{args.summary_file}: entry {k} lacks {', '.join(missing)}; "
+                                "write summaries with 'swarm-mj run --summary'")
+        overrides = {"name": json.dumps(entry.get("scenario", "")), **(entry.get("overrides") or {})}
+        scenario = parse_scenario(entry["scenario_text"], f"{args.summary_file}[{k}].scenario_text",
+                                  overrides)
+        result = run_scenario(scenario, dynamics=entry["dynamics"], seed=entry["seed"],
+                              duration=entry["duration"])
+        again = result.summary()
+        differs = sorted(name for name, value in entry["final_metrics"].items()
+                         if again["final_metrics"].get(name) != value)
+        status = "identical" if not differs and again["status"] == entry["status"] else "DIFFERENT"
+        same += status == "identical"
+        print(f"{scenario.name} seed={entry['seed']} dynamics={entry['dynamics']}: {status}"
+              + (f" ({', '.join(differs)})" if differs else ""))
+    print(f"{same}/{len(docs)} runs reproduced exactly")
+    return EXIT_OK if same == len(docs) else EXIT_FAILED
 
 
 def _write_outputs(args: argparse.Namespace, result: RunResult) -> None:
@@ -277,7 +325,7 @@ def cmd_list(args: argparse.Namespace) -> int:
 def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     handlers = {"run": cmd_run, "model": cmd_model, "validate": cmd_validate, "list": cmd_list,
-                "figure": cmd_figure}
+                "figure": cmd_figure, "rerun-from": cmd_rerun_from}
     try:
         return handlers[args.command](args)
     except ScenarioError as err:

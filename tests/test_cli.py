@@ -49,3 +49,18 @@ def test_help_explains_every_command():
     for flag in ("--dynamics", "--seed", "--seeds", "--duration", "--summary", "--rrd", "--figure",
                  "--video", "--save", "--set", "--quiet"):
         assert flag in out
+
+
+def test_rerun_from_summary_repeats_the_run_exactly(tmp_path):
+    from swarm_mj.cli import main
+
+    summary = tmp_path / "s.json"
+    # 3 s is shorter than the smoke checks (exit 1), but the summary is complete and repeatable
+    assert main(["run", "smoke", "--quiet", "--duration", "3", "--set", "controller.k_v=9",
+                 "--summary", str(summary)]) == 1
+    doc = json.loads(summary.read_text())
+    assert doc["overrides"] == {"controller.k_v": "9"} and doc["duration"] == 3.0
+    assert main(["rerun-from", str(summary)]) == 0
+    doc["final_metrics"]["min_distance"] += 1e-3  # a tampered summary is not reproduced
+    summary.write_text(json.dumps(doc))
+    assert main(["rerun-from", str(summary)]) == 1
