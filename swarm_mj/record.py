@@ -34,7 +34,7 @@ import uuid
 from collections.abc import Callable
 from importlib import metadata
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 import mujoco
 import numpy as np
@@ -74,6 +74,40 @@ VELOCITY_ARROW_SECONDS = 0.2  # an arrow is the distance covered in this time, m
 REGION_LINE_RADIUS = 0.05  # m
 ARROW_RADIUS = 0.03  # m
 REFERENCE_RADIUS = 0.3  # m
+
+class EntityPaths(NamedTuple):
+    """Where one run's data goes. A comparison puts each run under ``world/<label>/...``."""
+
+    world: str = WORLD
+    robots: str = ROBOTS
+    velocities: str = VELOCITIES
+    reference: str = REFERENCE
+    region: str = REGION
+    metrics: str = METRICS
+    events: str = EVENTS
+    scenario_text: str = SCENARIO_TEXT
+    metadata: str = METADATA
+
+
+DEFAULT_PATHS = EntityPaths()
+
+
+def entity_paths(label: str | None = None) -> EntityPaths:
+    """The default paths, or those of the run ``label`` in a comparison recording."""
+    if label is None:
+        return EntityPaths()
+    return EntityPaths(
+        world=f"{WORLD}/{label}",
+        robots=f"{WORLD}/{label}/robots",
+        velocities=f"{WORLD}/{label}/velocities",
+        reference=f"{WORLD}/{label}/reference",
+        region=f"{WORLD}/{label}/region",
+        metrics=f"{METRICS}/{label}",
+        events=f"{EVENTS}/{label}",
+        scenario_text=SCENARIO_TEXT,
+        metadata=f"info/{label}/metadata",
+    )
+
 
 # Fixed namespace of swarm_mj's recording ids (uuid5 of name, seed and dynamics under it).
 _RECORDING_NAMESPACE = uuid.UUID("6f1c2a8e-5b0d-4f7e-9a51-2d3c4b5a6e70")
@@ -153,7 +187,8 @@ def _metadata_text(result: RunResult, samples: int, every: int) -> str:
     return yaml.safe_dump(info, sort_keys=False, allow_unicode=True)
 
 
-def _log_static(rec: rr.RecordingStream, result: RunResult, samples: int, every: int) -> None:
+def _log_static(rec: rr.RecordingStream, result: RunResult, samples: int, every: int,
+                paths: EntityPaths = DEFAULT_PATHS, label: str = "") -> None:
     sc = result.scenario
     n = sc.robots.count
 
@@ -163,19 +198,21 @@ def _log_static(rec: rr.RecordingStream, result: RunResult, samples: int, every:
     if sc.walls:
         static(WALLS, rr.Boxes2D(centers=[w.center for w in sc.walls], sizes=[w.size for w in sc.walls],
                                  colors=WALL_RGBA))
-    static(SCENARIO_TEXT, rr.TextDocument(sc.source, media_type=rr.MediaType.TEXT))
-    static(METADATA, rr.TextDocument(_metadata_text(result, samples, every), media_type=rr.MediaType.TEXT))
-    static(ROBOTS, rr.Points2D.from_fields(radii=sc.robots.radius, show_labels=False,
-                                           labels=[f"robot{i}" for i in range(n)]))
-    static(VELOCITIES, rr.Arrows2D.from_fields(radii=ARROW_RADIUS))
-    static(REFERENCE, rr.Points2D.from_fields(radii=REFERENCE_RADIUS, colors=REFERENCE_RGBA, labels="p_r",
-                                              show_labels=False))
-    static(REGION, rr.LineStrips2D.from_fields(radii=REGION_LINE_RADIUS, colors=REGION_RGBA))
+    static(paths.scenario_text, rr.TextDocument(sc.source, media_type=rr.MediaType.TEXT))
+    static(paths.metadata, rr.TextDocument(_metadata_text(result, samples, every),
+                                           media_type=rr.MediaType.TEXT))
+    static(paths.robots, rr.Points2D.from_fields(radii=sc.robots.radius, show_labels=False,
+                                                 labels=[f"robot{i}" for i in range(n)]))
+    static(paths.velocities, rr.Arrows2D.from_fields(radii=ARROW_RADIUS))
+    static(paths.reference, rr.Points2D.from_fields(radii=REFERENCE_RADIUS, colors=REFERENCE_RGBA,
+                                                    labels="p_r", show_labels=False))
+    static(paths.region, rr.LineStrips2D.from_fields(radii=REGION_LINE_RADIUS, colors=REGION_RGBA))
     for name in result.metrics:
-        static(f"{METRICS}/{name}", rr.SeriesLines(names=name))
+        static(f"{paths.metrics}/{name}", rr.SeriesLines(names=f"{label} {name}".strip()))
 
 
-def _log_series(rec: rr.RecordingStream, result: RunResult, idx: NDArray[np.intp]) -> None:
+def _log_series(rec: rr.RecordingStream, result: RunResult, idx: NDArray[np.intp],
+                paths: EntityPaths = DEFAULT_PATHS) -> None:
     n = result.scenario.robots.count
     t = np.asarray(result.times, dtype=np.float64)[idx]  # (S,)
     pos = np.asarray(result.positions, dtype=np.float32)[idx]  # (S, N, 2)
@@ -185,21 +222,22 @@ def _log_series(rec: rr.RecordingStream, result: RunResult, idx: NDArray[np.intp
     def per_row(rows: NDArray[Any]) -> NDArray[np.int64]:
         return np.full(len(rows), n, dtype=np.int64)  # N items in each row of a block
 
-    _send_blocks(rec, ROBOTS, t, 8 * n, lambda b: rr.Points2D.columns(
+    _send_blocks(rec, paths.robots, t, 8 * n, lambda b: rr.Points2D.columns(
         positions=pos[b].reshape(-1, 2)).partition(per_row(pos[b])))
-    _send_blocks(rec, VELOCITIES, t, 16 * n, lambda b: rr.Arrows2D.columns(
+    _send_blocks(rec, paths.velocities, t, 16 * n, lambda b: rr.Arrows2D.columns(
         origins=pos[b].reshape(-1, 2), vectors=vel[b].reshape(-1, 2)).partition(per_row(pos[b])))
 
     # Colours only where the active set changes (latest-at fills the rows between).
     changed = np.flatnonzero(np.r_[True, np.any(active[1:] != active[:-1], axis=1)])
     colours = np.where(active[changed][:, :, None], robot_colors(n)[None], np.array(INACTIVE_RGBA, np.uint8))
-    _send_blocks(rec, ROBOTS, t[changed], 4 * n, lambda b: rr.Points2D.columns(
+    _send_blocks(rec, paths.robots, t[changed], 4 * n, lambda b: rr.Points2D.columns(
         colors=colours[b].reshape(-1, 4)).partition(per_row(colours[b])))
-    _send_blocks(rec, VELOCITIES, t[changed], 4 * n, lambda b: rr.Arrows2D.columns(
+    _send_blocks(rec, paths.velocities, t[changed], 4 * n, lambda b: rr.Arrows2D.columns(
         colors=colours[b].reshape(-1, 4)).partition(per_row(colours[b])))
 
     ref = np.asarray(result.ref_positions, dtype=np.float64)[idx]  # (S, 2)
-    _send_blocks(rec, REFERENCE, t, 8, lambda b: rr.Points2D.columns(positions=ref[b].astype(np.float32)))
+    ref32 = ref.astype(np.float32)
+    _send_blocks(rec, paths.reference, t, 8, lambda b: rr.Points2D.columns(positions=ref32[b]))
 
     outer, inner, has_inner = region_boundaries(np.asarray(result.region)[idx], ref)  # (S, P+1, 2)
     strips_per_row = 1 + has_inner.astype(np.int64)
@@ -210,21 +248,56 @@ def _log_series(rec: rr.RecordingStream, result: RunResult, idx: NDArray[np.intp
         strips = both.reshape(-1, BOUNDARY_POINTS + 1, 2)[keep].astype(np.float32)
         return rr.LineStrips2D.columns(strips=strips).partition(strips_per_row[b])
 
-    _send_blocks(rec, REGION, t, 2 * 8 * (BOUNDARY_POINTS + 1), region_block)
+    _send_blocks(rec, paths.region, t, 2 * 8 * (BOUNDARY_POINTS + 1), region_block)
 
     for name, series in result.metrics.items():
         values = np.asarray(series, dtype=np.float64)[idx]
-        _send_blocks(rec, f"{METRICS}/{name}", t, 8, lambda b, v=values: rr.Scalars.columns(scalars=v[b]))
+        _send_blocks(rec, f"{paths.metrics}/{name}", t, 8,
+                     lambda b, v=values: rr.Scalars.columns(scalars=v[b]))
 
 
-def _log_event(rec: rr.RecordingStream, result: RunResult) -> None:
+def _log_event(rec: rr.RecordingStream, result: RunResult, paths: EntityPaths = DEFAULT_PATHS) -> None:
     """Why the run stopped early, at its last sample (t = 0 if it has none)."""
     if result.status == "completed":
         return
     t_end = np.asarray(result.times[-1:] if len(result.times) else [0.0], dtype=np.float64)
     level = "ERROR" if result.status == "diverged" else "WARN"
     text = result.message or result.status
-    _send_blocks(rec, EVENTS, t_end, len(text), lambda b: rr.TextLog.columns(text=[text], level=[level]))
+    _send_blocks(rec, paths.events, t_end, len(text),
+                 lambda b: rr.TextLog.columns(text=[text], level=[level]))
+
+
+def _write(path: str | Path, rec_id: str, name: str, layout: rrb.Blueprint,
+           runs: list[tuple[RunResult, EntityPaths, str]], record_every: int) -> Path:
+    """One recording file holding ``runs``; written under a temporary name, then renamed."""
+    if record_every < 1:
+        raise ValueError(f"record_every must be >= 1, got {record_every!r}")
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = temporary_sibling(path)
+    # send_properties=False: the default properties carry the wall-clock start time.
+    rec = rr.RecordingStream(APPLICATION_ID, recording_id=rec_id, send_properties=False)
+    done = False
+    try:
+        rec.set_log_time_enabled(False)
+        rec.set_log_tick_enabled(False)
+        rec.save(tmp, default_blueprint=layout)
+        rec.send_recording_name(name)
+        for result, paths, label in runs:
+            idx = _sample_indices(len(result.times), record_every)
+            _log_static(rec, result, len(idx), record_every, paths, label)
+            if len(idx):
+                _log_series(rec, result, idx, paths)
+            _log_event(rec, result, paths)
+        rec.flush()
+        done = True
+    finally:
+        rec.disconnect()
+        if done:
+            os.replace(tmp, path)
+        else:
+            tmp.unlink(missing_ok=True)
+    return path
 
 
 def write_rrd(result: RunResult, path: str | Path, record_every: int = 1) -> Path:
@@ -245,33 +318,36 @@ def write_rrd(result: RunResult, path: str | Path, record_every: int = 1) -> Pat
     Raises:
         ValueError: ``record_every`` is below 1.
     """
-    if record_every < 1:
-        raise ValueError(f"record_every must be >= 1, got {record_every!r}")
-    path = Path(path)
     sc = result.scenario
     dynamics = sc.simulation.dynamics
-    idx = _sample_indices(len(result.times), record_every)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = temporary_sibling(path)
-    # send_properties=False: the default properties carry the wall-clock start time.
-    rec = rr.RecordingStream(APPLICATION_ID, recording_id=recording_id(sc.name, sc.seed, dynamics),
-                             send_properties=False)
-    done = False
-    try:
-        rec.set_log_time_enabled(False)
-        rec.set_log_tick_enabled(False)
-        rec.save(tmp, default_blueprint=blueprint())
-        rec.send_recording_name(f"{sc.name or 'scenario'} (seed {sc.seed}, {dynamics})")
-        _log_static(rec, result, len(idx), record_every)
-        if len(idx):
-            _log_series(rec, result, idx)
-        _log_event(rec, result)
-        rec.flush()
-        done = True
-    finally:
-        rec.disconnect()
-        if done:
-            os.replace(tmp, path)
-        else:
-            tmp.unlink(missing_ok=True)
-    return path
+    return _write(path, recording_id(sc.name, sc.seed, dynamics),
+                  f"{sc.name or 'scenario'} (seed {sc.seed}, {dynamics})", blueprint(),
+                  [(result, DEFAULT_PATHS, "")], record_every)
+
+
+def comparison_blueprint(labels: list[str]) -> rrb.Blueprint:
+    """Side-by-side 2-D views, one per run (walls in each), above the metrics of all runs."""
+    views = [rrb.Spatial2DView(name=label, origin=WORLD, contents=[f"{WORLD}/{label}/**", f"{WALLS}/**"])
+             for label in labels]
+    return rrb.Blueprint(
+        rrb.Vertical(
+            rrb.Horizontal(*views),
+            rrb.TimeSeriesView(name="metrics", origin=METRICS, contents=f"{METRICS}/**"),
+            row_shares=[3, 2],
+        ),
+        rrb.TimePanel(timeline=TIMELINE, play_state="paused"),
+    )
+
+
+def write_comparison_rrd(runs: dict[str, RunResult], path: str | Path, record_every: int = 1) -> Path:
+    """Write several runs of one scenario (e.g. ``{"contact": ..., "ideal": ...}``) into one file.
+
+    Each run goes under ``world/<label>/...``, ``metrics/<label>/...`` and ``events/<label>``; the
+    walls and the scenario text are shared. Written atomically, like :func:`write_rrd`.
+    """
+    if not runs:
+        raise ValueError("no runs to record")
+    first = next(iter(runs.values())).scenario
+    return _write(path, recording_id(first.name, first.seed, "+".join(runs)),
+                  f"{first.name} (seed {first.seed}): {' vs '.join(runs)}", comparison_blueprint(list(runs)),
+                  [(result, entity_paths(label), label) for label, result in runs.items()], record_every)

@@ -188,7 +188,7 @@ def _content(path: Path) -> list[tuple[Any, ...]]:
 def test_same_run_gives_the_same_recording(result: RunResult, tmp_path: Path, rrd: Path) -> None:
     again = write_rrd(result, tmp_path / "again.rrd")
     assert RrdReader(again).recordings() == RrdReader(rrd).recordings()
-    assert _content(again) == _content(rrd)
+    assert repr(_content(again)) == repr(_content(rrd))  # repr: NaN samples (undefined metrics) compare equal
 
 
 def test_write_is_atomic_and_leaves_no_temporary_files(result: RunResult, tmp_path: Path) -> None:
