@@ -85,6 +85,21 @@ def _parser() -> argparse.ArgumentParser:
 
     sub.add_parser("list", help="list the shipped scenarios", description="List shipped scenarios.")
 
+    cmp = sub.add_parser("compare", help="contact-aware against idealised dynamics, seed by seed",
+                         description="Run each seed in both dynamics from the same initial state, "
+                         "controller and disturbance; print a table (mean ± spread over seeds and the "
+                         "difference) and write table.csv, table.json, compare.rrd (first seed, both "
+                         "runs side by side) and metrics.png into --out.")
+    cmp.add_argument("scenario", metavar="SCENARIO")
+    cmp.add_argument("--seeds", type=_seed_list, default=[0], metavar="LIST", help="e.g. 0-9 (default: 0)")
+    cmp.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", dest="overrides",
+                     help="override a scenario value (repeatable)")
+    cmp.add_argument("--out", type=Path, default=Path("compare_out"), metavar="DIR",
+                     help="output folder (default: compare_out)")
+    cmp.add_argument("--record-every", type=int, default=1, metavar="K",
+                     help="record every K-th control step in compare.rrd")
+    cmp.add_argument("--quiet", action="store_true", help="no progress on stderr")
+
     again = sub.add_parser("rerun-from", help="repeat a run from its --summary JSON and compare",
                            description="Repeat the run(s) a summary describes (scenario text, seed, "
                            "dynamics, duration, --set overrides) and check the final metrics match.")
@@ -212,6 +227,26 @@ def _summary(result: RunResult, args: argparse.Namespace) -> dict[str, object]:
     return doc
 
 
+def cmd_compare(args: argparse.Namespace) -> int:
+    from swarm_mj.compare import compare, format_table, write_outputs
+
+    scenario = load_scenario(scenario_path(args.scenario), _overrides(args.overrides))
+    if args.record_every < 1:
+        raise ScenarioError(f"--record-every: {args.record_every} must be >= 1")
+
+    def progress(text: str) -> None:
+        if not args.quiet:
+            sys.stderr.write(text + "\n")
+
+    result = compare(scenario, args.seeds, progress)
+    print(f"{scenario.name}: contact vs ideal over seeds {args.seeds[0]}-{args.seeds[-1]} "
+          f"({len(args.seeds)} seeds; mean ± standard deviation)")
+    print(format_table(result))
+    for path in write_outputs(result, args.out, args.record_every):
+        print(f"  wrote {path}")
+    return EXIT_OK
+
+
 def cmd_rerun_from(args: argparse.Namespace) -> int:
     """Repeat a run from its JSON summary alone and check that it gives the same final metrics."""
     from swarm_mj.config import parse_scenario
@@ -325,7 +360,7 @@ def cmd_list(args: argparse.Namespace) -> int:
 def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     handlers = {"run": cmd_run, "model": cmd_model, "validate": cmd_validate, "list": cmd_list,
-                "figure": cmd_figure, "rerun-from": cmd_rerun_from}
+                "figure": cmd_figure, "rerun-from": cmd_rerun_from, "compare": cmd_compare}
     try:
         return handlers[args.command](args)
     except ScenarioError as err:

@@ -1,0 +1,316 @@
+"""Contact-aware against idealised dynamics: the same scenario, seed, controller and disturbance.
+
+For each seed the scenario runs twice from the same initial state, once with contacts (``contact``)
+and once with contacts disabled (``ideal``: point robots, walls that act on nothing), and the
+runs are summarised by the figures below. ``swarm-mj compare`` prints the table (mean ± spread over
+seeds, and the difference contact - ideal) and writes it as CSV and JSON, together with one rerun
+recording that holds both runs of the first seed side by side and a plot of the key metrics.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from swarm_mj.arrays import temporary_sibling
+from swarm_mj.config import Scenario
+from swarm_mj.sim import RunResult, run_scenario
+
+FloatArray = NDArray[np.float64]
+DYNAMICS = ("contact", "ideal")
+FORMED = 0.95  # inside fraction that counts as "formed"
+DIVERGENCE_MATTERS = 0.1  # m: mean |p_contact - p_ideal| from which the contact model matters
+
+
+@dataclass(frozen=True)
+class Figure:
+    """One row of the comparison table: how a number is read off a run."""
+
+    name: str
+    unit: str
+    read: Callable[[RunResult], float]
+
+
+def _integral(result: RunResult, metric: str) -> float:
+    """Time integral of a metric over the run (left Riemann sum on the sample grid)."""
+    if len(result.times) < 2 or metric not in result.metrics:
+        return float("nan")
+    dt = np.diff(result.times)
+    return float(np.sum(np.nan_to_num(result.metrics[metric][:-1]) * dt))
+
+
+def _time_to_form(result: RunResult) -> float:
+    """First time at which the inside fraction reaches FORMED, s (NaN if never)."""
+    hit = np.flatnonzero(result.metrics["inside_fraction"] >= FORMED)
+    return float(result.times[hit[0]]) if len(hit) else float("nan")
+
+
+def _wall_crossers(result: RunResult) -> float:
+    """Robots whose body overlapped a wall at some sample (for point robots: passed into it)."""
+    walls = result.scenario.walls
+    if not walls or len(result.times) == 0:
+        return 0.0
+    lo = np.array([[w.center[0] - w.size[0] / 2, w.center[1] - w.size[1] / 2] for w in walls])
+    hi = np.array([[w.center[0] + w.size[0] / 2, w.center[1] + w.size[1] / 2] for w in walls])
+    p = result.positions[:, :, None, :]  # (T, N, 1, 2)
+    gap = np.linalg.norm(p - np.clip(p, lo, hi), axis=3)  # (T, N, W)
+    return float(np.count_nonzero(np.any(gap < result.scenario.robots.radius, axis=(0, 2))))
+
+
+def _check_times(scenario: Scenario) -> list[float]:
+    from swarm_mj.expectations import parse_expectation
+
+    times = [parse_expectation(e) for e in scenario.expect]
+    return sorted({e.time for e in times if e.metric == "inside_fraction" and e.mode == "at" and e.time})
+
+
+def _at(metric: str, t: float) -> Callable[[RunResult], float]:
+    def read(result: RunResult) -> float:
+        if len(result.times) == 0 or result.times[-1] < t - 1e-9:
+            return float("nan")
+        return float(result.metrics[metric][int(np.argmin(np.abs(result.times - t)))])
+
+    return read
+
+
+def figures(scenario: Scenario) -> list[Figure]:
+    """The comparison's rows for a scenario (its inside-fraction check times become rows)."""
+    rows = [Figure("time to form (inside >= 0.95)", "s", _time_to_form)]
+    rows += [
+        Figure(f"inside fraction at t={t:g}", "", _at("inside_fraction", t)) for t in _check_times(scenario)
+    ]
+    rows += [
+        Figure("min distance", "m", lambda r: float(np.nanmin(r.metrics["min_distance"]))),
+        Figure(
+            "robot-robot contact samples",
+            "",
+            lambda r: float(np.count_nonzero(r.metrics["robot_robot_contacts"])),
+        ),
+        Figure(
+            "robot-wall contact samples",
+            "",
+            lambda r: float(np.count_nonzero(r.metrics["robot_wall_contacts"])),
+        ),
+        Figure("robots that entered a wall", "", _wall_crossers),
+        Figure("saturation time (robot-mean)", "s", lambda r: _integral(r, "saturated_fraction")),
+        Figure("mean consensus error", "m/s", lambda r: float(np.nanmean(r.metrics["consensus_error"]))),
+        Figure("mean speed error", "m/s", lambda r: float(np.nanmean(r.metrics["mean_speed_error"]))),
+        Figure("mean estimation error", "m/s^2", lambda r: float(np.nanmean(r.metrics["estimation_error"]))),
+    ]
+    rows += [
+        Figure(
+            "control effort (integral of mean |u|^2)", "m^2/s^3", lambda r: _integral(r, "control_effort")
+        ),
+        Figure(
+            "contact impulse (integral of total normal force)", "N s", lambda r: _integral(r, "contact_force")
+        ),
+    ]
+    rows.append(Figure("completed", "", lambda r: float(r.status == "completed")))
+    rows.append(Figure("passed its checks", "", lambda r: float(r.passed)))
+    return rows
+
+
+def divergence(contact: RunResult, ideal: RunResult) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """times (T,), mean and max over robots of |p_contact - p_ideal| (T,), m, on the common samples."""
+    t = min(len(contact.times), len(ideal.times))
+    gap = np.linalg.norm(contact.positions[:t] - ideal.positions[:t], axis=2)  # (T, N)
+    return contact.times[:t], gap.mean(axis=1), gap.max(axis=1)
+
+
+@dataclass
+class Comparison:
+    """Per seed and dynamics, each figure's value; plus the divergence of the runs over time."""
+
+    scenario: Scenario
+    seeds: list[int]
+    rows: list[Figure]
+    values: dict[str, NDArray[np.float64]]  # dynamics -> (seeds, rows)
+    divergence_onset: list[float]  # per seed: first t with mean divergence >= DIVERGENCE_MATTERS
+    divergence_max: list[float]  # per seed, m
+    first: dict[str, RunResult]  # the runs of the first seed
+
+    def table(self) -> list[dict[str, Any]]:
+        out = []
+        for k, row in enumerate(self.rows):
+            entry: dict[str, Any] = {"figure": row.name, "unit": row.unit}
+            for dyn in DYNAMICS:
+                col = self.values[dyn][:, k]
+                entry[f"{dyn}_mean"] = _num(np.nanmean(col)) if np.isfinite(col).any() else None
+                entry[f"{dyn}_std"] = _num(np.nanstd(col)) if np.isfinite(col).any() else None
+            diff = self.values["contact"][:, k] - self.values["ideal"][:, k]
+            entry["difference_mean"] = _num(np.nanmean(diff)) if np.isfinite(diff).any() else None
+            out.append(entry)
+        return out
+
+
+def _num(x: float) -> float:
+    return round(float(x), 6)
+
+
+def compare(
+    scenario: Scenario, seeds: Sequence[int], progress: Callable[[str], None] | None = None
+) -> Comparison:
+    """Run every seed in both dynamics and collect the comparison."""
+    rows = figures(scenario)
+    values = {dyn: np.full((len(seeds), len(rows)), np.nan) for dyn in DYNAMICS}
+    onset, worst = [], []
+    first: dict[str, RunResult] = {}
+    for s, seed in enumerate(seeds):
+        runs = {dyn: run_scenario(scenario, dynamics=dyn, seed=seed) for dyn in DYNAMICS}  # type: ignore[arg-type]
+        for dyn, result in runs.items():
+            values[dyn][s] = [row.read(result) for row in rows]
+        t, mean_gap, max_gap = divergence(runs["contact"], runs["ideal"])
+        hit = np.flatnonzero(mean_gap >= DIVERGENCE_MATTERS)
+        onset.append(float(t[hit[0]]) if len(hit) else float("nan"))
+        worst.append(float(max_gap.max()) if len(max_gap) else float("nan"))
+        if s == 0:
+            first = runs
+        if progress:
+            progress(
+                f"seed {seed}: contact {runs['contact'].status}, ideal {runs['ideal'].status}, "
+                f"max divergence {worst[-1]:.3g} m"
+            )
+    return Comparison(scenario, list(seeds), rows, values, onset, worst, first)
+
+
+def format_table(cmp: Comparison) -> str:
+    """The table as aligned text: mean ± spread per dynamics and the mean difference."""
+
+    def cell(mean: float | None, std: float | None) -> str:
+        return "-" if mean is None else f"{mean:.4g} ± {std:.2g}"
+
+    header = ["figure", "contact", "ideal", "contact - ideal"]
+    body = [
+        [
+            e["figure"] + (f" ({e['unit']})" if e["unit"] else ""),
+            cell(e["contact_mean"], e["contact_std"]),
+            cell(e["ideal_mean"], e["ideal_std"]),
+            "-" if e["difference_mean"] is None else f"{e['difference_mean']:+.4g}",
+        ]
+        for e in cmp.table()
+    ]
+    onset = [x for x in cmp.divergence_onset if np.isfinite(x)]
+    body.append(
+        [
+            "divergence: max |p_c - p_i| (m)",
+            f"{np.nanmean(cmp.divergence_max):.4g} ± {np.nanstd(cmp.divergence_max):.2g}",
+            "",
+            "",
+        ]
+    )
+    body.append(
+        [
+            f"divergence: first t with mean >= {DIVERGENCE_MATTERS} m (s)",
+            f"{np.mean(onset):.4g} ({len(onset)}/{len(cmp.seeds)} seeds)" if onset else "never",
+            "",
+            "",
+        ]
+    )
+    widths = [max(len(r[k]) for r in [header, *body]) for k in range(4)]
+    lines = [
+        "  ".join(c.ljust(w) for c, w in zip(row, widths, strict=True)).rstrip() for row in [header, *body]
+    ]
+    return "\n".join(lines)
+
+
+def _atomic_text(path: Path, text: str) -> None:
+    tmp = temporary_sibling(path)
+    tmp.write_text(text)
+    os.replace(tmp, path)
+
+
+def write_outputs(cmp: Comparison, out_dir: str | Path, record_every: int = 1) -> list[Path]:
+    """table.csv, table.json, compare.rrd (first seed, both runs) and metrics.png (if matplotlib)."""
+    from swarm_mj.record import write_comparison_rrd
+
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    table = cmp.table()
+    written = []
+    csv_path = out / "table.csv"
+    tmp = temporary_sibling(csv_path)
+    with open(tmp, "w", newline="") as fh:
+        writer = csv.DictWriter(fh, fieldnames=list(table[0]))
+        writer.writeheader()
+        writer.writerows(table)
+    os.replace(tmp, csv_path)
+    written.append(csv_path)
+    doc = {
+        "scenario": cmp.scenario.name,
+        "seeds": cmp.seeds,
+        "table": table,
+        "per_seed": {
+            dyn: {
+                row.name: [_num(x) if np.isfinite(x) else None for x in cmp.values[dyn][:, k]]
+                for k, row in enumerate(cmp.rows)
+            }
+            for dyn in DYNAMICS
+        },
+        "divergence_max_m": [_num(x) for x in cmp.divergence_max],
+        "divergence_onset_s": [_num(x) if np.isfinite(x) else None for x in cmp.divergence_onset],
+        "scenario_text": cmp.scenario.source,
+    }
+    _atomic_text(out / "table.json", json.dumps(doc, indent=2))
+    written.append(out / "table.json")
+    written.append(write_comparison_rrd(cmp.first, out / "compare.rrd", record_every))
+    try:
+        written.append(plot_metrics(cmp, out / "metrics.png"))
+    except RuntimeError:
+        pass  # matplotlib is optional; the table and recording are the result
+    return written
+
+
+def plot_metrics(cmp: Comparison, path: Path) -> Path:
+    """Key metrics of the first seed over time in both dynamics, and their divergence."""
+    try:
+        import matplotlib
+    except ImportError as exc:
+        raise RuntimeError("the plot needs matplotlib: pip install 'swarm_mj[plot]'") from exc
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    runs = cmp.first
+    panels = [
+        ("inside_fraction", "inside fraction"),
+        ("min_distance", "min distance (m)"),
+        ("robot_robot_contacts", "robot-robot contacts"),
+        ("mean_speed_error", "mean |v - v_r| (m/s)"),
+    ]
+    fig, axes = plt.subplots(3, 2, figsize=(10, 9), sharex=True)
+    for ax, (metric, label) in zip(axes.flat, panels, strict=False):
+        for dyn, style in (("contact", "-"), ("ideal", "--")):
+            ax.plot(runs[dyn].times, runs[dyn].metrics[metric], style, label=dyn)
+        ax.set_ylabel(label)
+        ax.legend()
+    if "min_distance" in runs["contact"].metrics:
+        axes.flat[1].axhline(2 * cmp.scenario.robots.radius, color="k", lw=0.8, ls=":")
+    t, mean_gap, max_gap = divergence(runs["contact"], runs["ideal"])
+    axes.flat[4].plot(t, mean_gap, label="mean")
+    axes.flat[4].plot(t, max_gap, label="max")
+    axes.flat[4].set_ylabel("|p_contact - p_ideal| (m)")
+    axes.flat[4].legend()
+    axes.flat[5].plot(
+        runs["contact"].times, runs["contact"].metrics["robot_wall_contacts"], label="contact: robot-wall"
+    )
+    axes.flat[5].plot(
+        runs["ideal"].times, runs["ideal"].metrics["wall_penetrations"], "--", label="ideal: in a wall"
+    )
+    axes.flat[5].set_ylabel("wall")
+    axes.flat[5].legend()
+    for ax in axes[-1]:
+        ax.set_xlabel("t (s)")
+    fig.suptitle(f"{cmp.scenario.name}, seed {cmp.seeds[0]}: contact vs ideal")
+    fig.tight_layout()
+    tmp = temporary_sibling(path).with_suffix(".png")
+    fig.savefig(tmp, dpi=90)
+    plt.close(fig)
+    os.replace(tmp, path)
+    return path

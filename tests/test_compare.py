@@ -1,0 +1,58 @@
+from __future__ import annotations
+
+import json
+
+import numpy as np
+from rerun.chunk import RrdReader
+
+from swarm_mj import parse_scenario
+from swarm_mj.compare import compare, divergence, write_outputs
+
+FAR_APART = """
+robots: {count: 5, radius: 0.2}
+initial: {size: [30.0, 30.0], speed_max: 0.5, min_separation: 6.0}
+reference: {velocity: [1.0, 0.0]}
+regions: [{start: 0.0, shape: circle, radius: 25.0}]
+simulation: {duration: 1.0}
+expect: ["inside_fraction >= 0.95 at t=1"]
+"""
+
+HEAD_ON = """
+robots: {count: 2, radius: 0.3, force_limit: 5.0}
+initial: {size: [4.0, 0.5], speed_max: 0.0, min_separation: 0.0}
+reference: {velocity: [0.0, 0.0]}
+regions: [{start: 0.0, shape: circle, radius: 0.5}]
+controller: {k_q: 0.0, k_v: 0.0, network: false, shape_mode: force, shape_accel_max: 5.0}
+plant: {dynamics: {model: none}, disturbance: {model: none}}
+simulation: {duration: 2.0}
+expect: ["min_distance > 0.5 at end"]
+"""
+
+
+def test_no_possible_contact_gives_identical_runs(tmp_path):
+    cmp = compare(parse_scenario(FAR_APART, "far.yaml"), [0, 1])
+    assert cmp.divergence_max == [0.0, 0.0]
+    t, mean_gap, max_gap = divergence(cmp.first["contact"], cmp.first["ideal"])
+    assert len(t) == 101 and np.all(max_gap <= 1e-9)
+    table = {row["figure"]: row for row in cmp.table()}
+    assert table["robot-robot contact samples"]["contact_mean"] == 0
+    assert all(row["difference_mean"] in (0, None) for row in table.values())
+
+
+def test_outputs_hold_both_runs(tmp_path):
+    cmp = compare(parse_scenario(HEAD_ON, "headon.yaml"), [0])
+    paths = {p.name: p for p in write_outputs(cmp, tmp_path)}
+    assert {"table.csv", "table.json", "compare.rrd"} <= set(paths)
+    doc = json.loads(paths["table.json"].read_text())
+    per_seed = doc["per_seed"]
+    assert per_seed["contact"]["robot-robot contact samples"][0] > 0  # the bodies meet
+    assert per_seed["ideal"]["robot-robot contact samples"][0] == 0  # points pass through
+    assert doc["divergence_max_m"][0] > 0.1
+    reader = RrdReader(paths["compare.rrd"])
+    entities = {c.entity_path for store in reader.recordings() for c in reader.stream(store=store)}
+    assert {
+        "/world/contact/robots",
+        "/world/ideal/robots",
+        "/metrics/contact/min_distance",
+        "/metrics/ideal/min_distance",
+    } <= entities
