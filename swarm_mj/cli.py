@@ -100,6 +100,16 @@ def _parser() -> argparse.ArgumentParser:
                      help="record every K-th control step in compare.rrd")
     cmp.add_argument("--quiet", action="store_true", help="no progress on stderr")
 
+    bench = sub.add_parser("bench", help="cost of the step loop over MuJoCo's bare mj_step",
+                           description="Measure, per physics step and for each robot count, the bare "
+                           "mj_step floor, the whole loop and its parts, and recording; print ratios to "
+                           "the floor and write JSON with the machine and versions.")
+    bench.add_argument("--robots", type=_seed_list, default=[100, 1000], metavar="LIST",
+                       help="robot counts, e.g. 100,1000,10000 (default: 100,1000)")
+    bench.add_argument("--seconds", type=float, default=1.0, help="simulated seconds per measured run")
+    bench.add_argument("--repeats", type=int, default=3, help="repeats per size (medians are reported)")
+    bench.add_argument("--out", type=Path, default=Path("bench.json"), metavar="FILE.json")
+
     again = sub.add_parser("rerun-from", help="repeat a run from its --summary JSON and compare",
                            description="Repeat the run(s) a summary describes (scenario text, seed, "
                            "dynamics, duration, --set overrides) and check the final metrics match.")
@@ -247,6 +257,18 @@ def cmd_compare(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def cmd_bench(args: argparse.Namespace) -> int:
+    from swarm_mj.bench import format_bench, run_bench, write_bench
+
+    if args.seconds <= 0 or args.repeats < 1:
+        raise ScenarioError("--seconds must be > 0 and --repeats >= 1")
+    doc = run_bench(args.robots, args.seconds, args.repeats,
+                    progress=lambda text: sys.stderr.write(text + "\n"))
+    print(format_bench(doc))
+    print(f"  wrote {write_bench(doc, args.out)}")
+    return EXIT_OK
+
+
 def cmd_rerun_from(args: argparse.Namespace) -> int:
     """Repeat a run from its JSON summary alone and check that it gives the same final metrics."""
     from swarm_mj.config import parse_scenario
@@ -360,7 +382,8 @@ def cmd_list(args: argparse.Namespace) -> int:
 def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     handlers = {"run": cmd_run, "model": cmd_model, "validate": cmd_validate, "list": cmd_list,
-                "figure": cmd_figure, "rerun-from": cmd_rerun_from, "compare": cmd_compare}
+                "figure": cmd_figure, "rerun-from": cmd_rerun_from, "compare": cmd_compare,
+                "bench": cmd_bench}
     try:
         return handlers[args.command](args)
     except ScenarioError as err:
