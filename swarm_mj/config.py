@@ -11,6 +11,7 @@ from __future__ import annotations
 import dataclasses
 import difflib
 import math
+import types
 import typing
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -25,6 +26,9 @@ from swarm_mj.plant import DISTURBANCE_MODELS, DYNAMICS_MODELS
 Dynamics = Literal["contact", "ideal"]
 Solver = Literal["CG", "Newton", "PGS"]
 ShapeKind = Literal["circle", "ellipse", "ring"]
+FailureMode = Literal["vanish", "inert"]
+MergeTrigger = Literal["touch", "time"]
+DEFAULT_COLOR = (0.85, 0.25, 0.2)
 
 
 class ScenarioError(ValueError):
@@ -173,6 +177,100 @@ class SimulationConfig:
 
 
 @dataclass(frozen=True)
+class GroupConfig:
+    """A group of robots with its own start area, reference and region schedule.
+
+    Attributes:
+        name: Group name, used by events (unique).
+        count: Robots in the group; the groups' counts add up to ``robots.count``. Robots are
+            numbered group by group in the order of the file.
+        color: RGB colour of the group's robots, each in [0, 1].
+        initial: The group's random initial state.
+        reference: The group's reference point.
+        regions: The group's region schedule; the first entry must start at 0.
+    """
+
+    name: str = ""
+    count: int = 0
+    color: tuple[float, float, float] = DEFAULT_COLOR
+    initial: InitialConfig = InitialConfig()
+    reference: ReferenceConfig = ReferenceConfig()
+    regions: tuple[RegionConfig, ...] = (RegionConfig(shape="circle", radius=10.0),)
+
+    def schedule(self) -> regions.RegionSchedule:
+        return regions.RegionSchedule(
+            tuple(
+                regions.ScheduleEntry(start=r.start, shape=r.to_shape(), blend=r.blend)
+                for r in self.regions
+            )
+        )
+
+
+@dataclass(frozen=True)
+class FailEvent:
+    """Robots fail at a time: give ``robots`` or ``fraction`` (chosen from the seed).
+
+    Attributes:
+        time: When they fail, s.
+        robots: Indices of the robots that fail.
+        fraction: Fraction of the robots still working (in ``group``, if given) that fail, in (0, 1];
+            the count is rounded to the nearest whole robot and the robots are drawn from the seed.
+        group: Draw only from this group ("" for all robots).
+        mode: ``vanish`` (gone from the world: no contacts, not sensed) or ``inert`` (actuators
+            dead; the body stays, is sensed as an obstacle and, with contacts, must be got around).
+        damping: Linear damping on an inert body, 1/s (its drive's unknown dynamics f_i and the
+            disturbance w_i no longer act; rolling friction brings it to rest).
+    """
+
+    time: float = 0.0
+    robots: tuple[int, ...] = ()
+    fraction: float = 0.0
+    group: str = ""
+    mode: FailureMode = "vanish"
+    damping: float = 1.0
+
+
+@dataclass(frozen=True)
+class MergeEvent:
+    """Groups join into one circular region with one reference.
+
+    At the merge time t_m the merged circle's centre is the area-weighted mean of the groups'
+    region centres (the swarm's centre of mass when each region is evenly filled); it then moves at
+    ``velocity``. Over ``blend`` seconds each group's reference point, reference velocity and region
+    move to the merged ones with a smoothstep (C1), see :mod:`swarm_mj.events`.
+
+    Attributes:
+        groups: Names of the groups that merge (at least two).
+        trigger: ``touch`` (when the groups' regions first touch) or ``time``.
+        time: Merge time for ``trigger: time``, s.
+        radius: Radius of the merged circle, m; 0 gives the circle of the groups' total area (equal
+            density when the groups had equal densities).
+        velocity: Velocity of the merged reference, m/s.
+        blend: Duration of the transition, s.
+    """
+
+    groups: tuple[str, ...] = ()
+    trigger: MergeTrigger = "touch"
+    time: float = 0.0
+    radius: float = 0.0
+    velocity: tuple[float, float] = (5.0, 0.0)
+    blend: float = 4.0
+
+
+@dataclass(frozen=True)
+class EventConfig:
+    """One event of the scenario: exactly one of ``fail`` or ``merge``.
+
+    Attributes:
+        fail: Robots fail.
+        merge: Groups merge.
+    """
+
+    fail: FailEvent | None = None
+    merge: MergeEvent | None = None
+
+
+@dataclass(frozen=True)
 class Scenario:
     """A whole scenario file.
 
@@ -188,6 +286,9 @@ class Scenario:
         controller: Control law gains and design choices.
         plant: Unknown dynamics and disturbance.
         simulation: Time stepping and physics.
+        groups: Groups of robots, each with its own initial state, reference and regions; when
+            given, the top-level ``initial``, ``reference`` and ``regions`` must be left out.
+        events: Failures and merges.
         expect: Checks, e.g. ``inside_fraction >= 0.95 at t=10`` (see :mod:`swarm_mj.expectations`).
         figure_times: Times of the four panels of ``--figure``, s (default: evenly spaced).
     """
@@ -203,18 +304,27 @@ class Scenario:
     controller: ControllerParams = ControllerParams()
     plant: PlantConfig = PlantConfig()
     simulation: SimulationConfig = SimulationConfig()
+    groups: tuple[GroupConfig, ...] = ()
+    events: tuple[EventConfig, ...] = ()
     expect: tuple[str, ...] = ()
     figure_times: tuple[float, ...] = ()
     source: str = field(default="", compare=False)
     """The YAML text this scenario was loaded from (recorded in summaries)."""
 
     def schedule(self) -> regions.RegionSchedule:
-        return regions.RegionSchedule(
-            tuple(
-                regions.ScheduleEntry(start=r.start, shape=r.to_shape(), blend=r.blend)
-                for r in self.regions
-            )
-        )
+        """The region schedule of the first group (of all robots without groups)."""
+        return self.group_list()[0].schedule()
+
+    def group_list(self) -> tuple[GroupConfig, ...]:
+        """The groups; without ``groups``, one group "all" of every robot from the top-level keys."""
+        if self.groups:
+            return self.groups
+        return (GroupConfig(name="all", count=self.robots.count, initial=self.initial,
+                            reference=self.reference, regions=self.regions),)
+
+    def group_of_robot(self) -> tuple[int, ...]:
+        """Group index of each robot, (N,)."""
+        return tuple(g for g, grp in enumerate(self.group_list()) for _ in range(grp.count))
 
 
 # --- strict conversion --------------------------------------------------------------------------
@@ -249,13 +359,18 @@ class _Located:
         return line
 
 
+def _key_text(key: str) -> str:
+    """A key as it goes into a one-line message: odd keys (spaces, newlines, empty) are quoted."""
+    return key if key.isidentifier() else repr(key)
+
+
 class _Converter:
     def __init__(self, file: str, located: _Located) -> None:
         self.file = file
         self.located = located
 
     def fail(self, path: tuple[str | int, ...], message: str) -> ScenarioError:
-        dotted = ".".join(str(p) if isinstance(p, str) else f"[{p}]" for p in path).replace(".[", "[")
+        dotted = ".".join(_key_text(p) if isinstance(p, str) else f"[{p}]" for p in path).replace(".[", "[")
         line = self.located.line(path) if path else None
         where = f"{self.file}:{line}" if line else self.file
         key = f" {dotted}:" if dotted else ""
@@ -263,6 +378,9 @@ class _Converter:
 
     def convert(self, tp: Any, value: Any, path: tuple[str | int, ...]) -> Any:
         origin = typing.get_origin(tp)
+        if origin is types.UnionType:
+            inner = [a for a in typing.get_args(tp) if a is not type(None)]
+            return None if value is None else self.convert(inner[0], value, path)
         if dataclasses.is_dataclass(tp):
             return self.dataclass(tp, value, path)
         if origin is Literal:
@@ -347,6 +465,11 @@ def _validate(s: Scenario, conv: _Converter) -> None:
         (("controller", "detection_range"), s.controller.detection_range),
         (("controller", "rbf_width"), s.controller.rbf_width),
         (("controller", "min_distance"), s.controller.min_distance),
+        (("controller", "range_factor"), s.controller.range_factor),
+        (("controller", "sensing_horizon"), s.controller.sensing_horizon),
+        (("controller", "range_min"), s.controller.range_min),
+        (("controller", "range_time_constant"), s.controller.range_time_constant),
+        (("controller", "obstacle_range"), s.controller.obstacle_range),
     ]
     for path, value in positive:
         _require(value > 0 and math.isfinite(value), conv, path,
@@ -363,19 +486,8 @@ def _validate(s: Scenario, conv: _Converter) -> None:
              "needs at least one level")
     _require(len(s.controller.rbf_tracking_levels) > 0, conv, ("controller", "rbf_tracking_levels"),
              "needs at least one level")
-    for name in ("speed_max", "min_separation"):
-        value = getattr(s.initial, name)
-        _require(value >= 0 and math.isfinite(value), conv, ("initial", name),
-                 f"{value!r} must be a finite number >= 0")
-    for k, v in enumerate(s.initial.size):
-        _require(v > 0 and math.isfinite(v), conv, ("initial", "size", k), f"{v!r} must be positive")
-    for section, obj in (("initial", s.initial), ("reference", s.reference)):
-        for f in dataclasses.fields(obj):
-            val = getattr(obj, f.name)
-            if isinstance(val, tuple):
-                for k, x in enumerate(val):
-                    _require(math.isfinite(x), conv, (section, f.name, k), f"{x!r} must be finite")
-
+    _require(s.controller.range_min <= s.controller.sensing_horizon, conv, ("controller", "range_min"),
+             f"{s.controller.range_min!r} must not exceed sensing_horizon ({s.controller.sensing_horizon!r})")
     sim = s.simulation
     ratio = sim.control_period / sim.timestep
     _require(sim.timestep <= sim.control_period, conv, ("simulation", "timestep"),
@@ -383,42 +495,34 @@ def _validate(s: Scenario, conv: _Converter) -> None:
     _require(abs(ratio - round(ratio)) < 1e-6, conv, ("simulation", "control_period"),
              f"{sim.control_period!r} must be a whole multiple of timestep ({sim.timestep!r})")
 
-    # Region schedule.
-    _require(len(s.regions) > 0, conv, ("regions",), "needs at least one region")
-    _require(s.regions[0].start == 0.0, conv, ("regions", 0, "start"),
-             f"{s.regions[0].start!r}: the first region must start at 0")
-    for k, r in enumerate(s.regions):
-        base = ("regions", k)
-        if k > 0:
-            prev = s.regions[k - 1]
-            _require(r.start >= prev.start + prev.blend, conv, (*base, "start"),
-                     f"{r.start!r} must not be before the previous region's start + blend "
-                     f"({prev.start + prev.blend!r})")
-        _require(r.blend >= 0, conv, (*base, "blend"), f"{r.blend!r} must be >= 0")
-        _require(r.start <= sim.duration, conv, (*base, "start"),
-                 f"{r.start!r} is after the end of the run (simulation.duration {sim.duration!r})")
-        if r.shape == "circle":
-            _require(r.radius > 0, conv, (*base, "radius"), f"{r.radius!r} must be > 0 for a circle")
-        elif r.shape == "ellipse":
-            _require(min(r.radii) > 0, conv, (*base, "radii"), f"{list(r.radii)!r} must both be > 0")
-        else:
-            _require(0 < r.inner < r.outer, conv, (*base, "inner"),
-                     f"{r.inner!r} must satisfy 0 < inner < outer ({r.outer!r})")
-        # The region must hold the robots at their size (hexagonal packing of their discs).
-        area = r.to_shape().area
-        need = s.robots.count * 2.0 * math.sqrt(3.0) * s.robots.radius**2
-        _require(area >= need, conv, (*base, "shape"),
-                 f"region of {area:.3g} m^2 cannot hold {s.robots.count} robots of radius "
-                 f"{s.robots.radius} m (needs at least {need:.3g} m^2)")
+    if s.groups:
+        total = sum(g.count for g in s.groups)
+        _require(total == s.robots.count, conv, ("robots", "count"),
+                 f"{s.robots.count!r} must equal the sum of the groups' counts ({total})")
+        seen: set[str] = set()
+        for k, g in enumerate(s.groups):
+            _require(bool(g.name), conv, ("groups", k), "a group needs a name")
+            _require(g.name not in seen, conv, ("groups", k, "name"), f"{g.name!r} is used twice")
+            seen.add(g.name)
+            _require(g.count > 0, conv, ("groups", k, "count"), f"{g.count!r} must be > 0")
+            for c, x in enumerate(g.color):
+                _require(0.0 <= x <= 1.0, conv, ("groups", k, "color", c), f"{x!r} must be in [0, 1]")
+            _validate_group(s, g, ("groups", k), conv)
+    else:
+        _validate_group(s, s.group_list()[0], (), conv)
 
-    # Start area must hold the robots at the required separation.
-    sep = max(s.initial.min_separation, 2.0 * s.robots.radius)
-    start_area = s.initial.size[0] * s.initial.size[1]
-    # A random sequential packing jams near 55% coverage; refuse beyond 40%.
-    disc_cover = s.robots.count * math.pi * (sep / 2.0) ** 2
-    _require(disc_cover <= 0.4 * start_area, conv, ("initial", "size"),
-             f"{list(s.initial.size)!r} m is too small for {s.robots.count} robots at "
-             f"{sep} m separation (need at least {disc_cover / 0.4:.3g} m^2)")
+    # Start areas must hold their robots at the required separation.
+    for k, g in enumerate(s.group_list()):
+        sep = max(g.initial.min_separation, 2.0 * s.robots.radius)
+        start_area = g.initial.size[0] * g.initial.size[1]
+        # A random sequential packing jams near 55% coverage; refuse beyond 40%.
+        disc_cover = g.count * math.pi * (sep / 2.0) ** 2
+        base = ("groups", k, "initial") if s.groups else ("initial",)
+        _require(disc_cover <= 0.4 * start_area, conv, (*base, "size"),
+                 f"{list(g.initial.size)!r} m is too small for {g.count} robots at "
+                 f"{sep} m separation (need at least {disc_cover / 0.4:.3g} m^2)")
+
+    _validate_events(s, conv)
 
     models = (("dynamics", DYNAMICS_MODELS), ("disturbance", DISTURBANCE_MODELS))
     for part, registry in models:
@@ -431,15 +535,16 @@ def _validate(s: Scenario, conv: _Converter) -> None:
                      f"unknown parameter of {choice.model!r}; allowed: {', '.join(defaults) or 'none'}")
             _require(math.isfinite(val), conv, ("plant", part, "params", key), f"{val!r} must be finite")
 
-    # Walls must not overlap the start area (robots would start inside them).
-    cx, cy = s.initial.center
-    hx, hy = s.initial.size[0] / 2, s.initial.size[1] / 2
+    # Walls must not overlap a start area (robots would start inside them).
     for k, w in enumerate(s.walls):
         _require(min(w.size) > 0, conv, ("walls", k, "size"), f"{list(w.size)!r} must be > 0")
-        overlap_x = abs(w.center[0] - cx) < hx + w.size[0] / 2 + s.robots.radius
-        overlap_y = abs(w.center[1] - cy) < hy + w.size[1] / 2 + s.robots.radius
-        _require(not (overlap_x and overlap_y), conv, ("walls", k, "center"),
-                 f"{list(w.center)!r}: the wall overlaps the start area")
+        for g in s.group_list():
+            cx, cy = g.initial.center
+            hx, hy = g.initial.size[0] / 2, g.initial.size[1] / 2
+            overlap_x = abs(w.center[0] - cx) < hx + w.size[0] / 2 + s.robots.radius
+            overlap_y = abs(w.center[1] - cy) < hy + w.size[1] / 2 + s.robots.radius
+            _require(not (overlap_x and overlap_y), conv, ("walls", k, "center"),
+                     f"{list(w.center)!r}: the wall overlaps the start area")
 
     from swarm_mj.expectations import parse_expectation  # local: expectations imports config types
 
@@ -450,6 +555,92 @@ def _validate(s: Scenario, conv: _Converter) -> None:
             raise conv.fail(("expect", k), str(err)) from None
         _require(check.time is None or check.time <= sim.duration + 1e-9, conv, ("expect", k),
                  f"{text!r}: t={check.time} is after the end of the run ({sim.duration} s)")
+
+
+def _validate_group(s: Scenario, g: GroupConfig, base: tuple[str | int, ...], conv: _Converter) -> None:
+    """Initial state, reference and region schedule of one group (base: its path prefix)."""
+    sim = s.simulation
+    for name in ("speed_max", "min_separation"):
+        value = getattr(g.initial, name)
+        _require(value >= 0 and math.isfinite(value), conv, (*base, "initial", name),
+                 f"{value!r} must be a finite number >= 0")
+    for k, v in enumerate(g.initial.size):
+        _require(v > 0 and math.isfinite(v), conv, (*base, "initial", "size", k), f"{v!r} must be positive")
+    for section, obj in (("initial", g.initial), ("reference", g.reference)):
+        for f in dataclasses.fields(obj):
+            val = getattr(obj, f.name)
+            if isinstance(val, tuple):
+                for k, x in enumerate(val):
+                    _require(math.isfinite(x), conv, (*base, section, f.name, k), f"{x!r} must be finite")
+
+    _require(len(g.regions) > 0, conv, (*base, "regions"), "needs at least one region")
+    _require(g.regions[0].start == 0.0, conv, (*base, "regions", 0, "start"),
+             f"{g.regions[0].start!r}: the first region must start at 0")
+    for k, r in enumerate(g.regions):
+        at = (*base, "regions", k)
+        if k > 0:
+            prev = g.regions[k - 1]
+            _require(r.start >= prev.start + prev.blend, conv, (*at, "start"),
+                     f"{r.start!r} must not be before the previous region's start + blend "
+                     f"({prev.start + prev.blend!r})")
+        _require(r.blend >= 0, conv, (*at, "blend"), f"{r.blend!r} must be >= 0")
+        _require(r.start <= sim.duration, conv, (*at, "start"),
+                 f"{r.start!r} is after the end of the run (simulation.duration {sim.duration!r})")
+        if r.shape == "circle":
+            _require(r.radius > 0, conv, (*at, "radius"), f"{r.radius!r} must be > 0 for a circle")
+        elif r.shape == "ellipse":
+            _require(min(r.radii) > 0, conv, (*at, "radii"), f"{list(r.radii)!r} must both be > 0")
+        else:
+            _require(0 < r.inner < r.outer, conv, (*at, "inner"),
+                     f"{r.inner!r} must satisfy 0 < inner < outer ({r.outer!r})")
+        # The region must hold the robots at their size (hexagonal packing of their discs).
+        area = r.to_shape().area
+        need = g.count * 2.0 * math.sqrt(3.0) * s.robots.radius**2
+        _require(area >= need, conv, (*at, "shape"),
+                 f"region of {area:.3g} m^2 cannot hold {g.count} robots of radius "
+                 f"{s.robots.radius} m (needs at least {need:.3g} m^2)")
+
+
+def _validate_events(s: Scenario, conv: _Converter) -> None:
+    names = [g.name for g in s.group_list()]
+    duration = s.simulation.duration
+    merged: set[str] = set()
+    for k, ev in enumerate(s.events):
+        base: tuple[str | int, ...] = ("events", k)
+        _require((ev.fail is None) != (ev.merge is None), conv, base,
+                 "an event is one mapping with exactly one key: fail or merge")
+        if ev.fail is not None:
+            fe, at = ev.fail, (*base, "fail")
+            _require(0.0 <= fe.time <= duration, conv, (*at, "time"),
+                     f"{fe.time!r} must be within the run (0 to {duration!r} s)")
+            _require(bool(fe.robots) != (fe.fraction > 0), conv, at,
+                     "give exactly one of robots (a list of indices) or fraction (in (0, 1])")
+            _require(fe.fraction <= 1.0, conv, (*at, "fraction"), f"{fe.fraction!r} must be in (0, 1]")
+            for j, r in enumerate(fe.robots):
+                _require(0 <= r < s.robots.count, conv, (*at, "robots", j),
+                         f"{r!r} is not a robot index (0 to {s.robots.count - 1})")
+            _require(fe.group == "" or fe.group in names, conv, (*at, "group"),
+                     f"{fe.group!r} is not a group; groups: {', '.join(names)}")
+            _require(fe.damping >= 0 and math.isfinite(fe.damping), conv, (*at, "damping"),
+                     f"{fe.damping!r} must be a finite number >= 0")
+        else:
+            me, at = ev.merge, (*base, "merge")
+            assert me is not None
+            _require(len(me.groups) >= 2, conv, (*at, "groups"), "name at least two groups")
+            for j, gname in enumerate(me.groups):
+                _require(gname in names, conv, (*at, "groups", j),
+                         f"{gname!r} is not a group; groups: {', '.join(names)}")
+                _require(gname not in merged, conv, (*at, "groups", j),
+                         f"{gname!r} already merges in an earlier event")
+                merged.add(gname)
+            _require(me.radius >= 0 and math.isfinite(me.radius), conv, (*at, "radius"),
+                     f"{me.radius!r} must be > 0 (or 0 for the groups' total area)")
+            _require(me.blend >= 0 and math.isfinite(me.blend), conv, (*at, "blend"),
+                     f"{me.blend!r} must be a finite number >= 0")
+            _require(0.0 <= me.time <= duration, conv, (*at, "time"),
+                     f"{me.time!r} must be within the run (0 to {duration!r} s)")
+            for j, x in enumerate(me.velocity):
+                _require(math.isfinite(x), conv, (*at, "velocity", j), f"{x!r} must be finite")
 
 
 def _apply_override(doc: dict[str, Any], key: str, raw: str, file: str) -> None:
@@ -463,10 +654,22 @@ def _apply_override(doc: dict[str, Any], key: str, raw: str, file: str) -> None:
         raise ScenarioError(f"{file}: --set {key}={raw}: the value is not valid YAML") from None
     node: Any = doc
     for part in parts[:-1]:
-        if not isinstance(node.get(part, {}), dict):
+        if isinstance(node, list):  # a list element by index: events.0.fail.mode
+            if not part.isdigit() or int(part) >= len(node):
+                raise ScenarioError(f"{file}: --set {key}: {part} is not an index of the list "
+                                    f"(0 to {len(node) - 1})")
+            node = node[int(part)]
+            continue
+        if not isinstance(node.get(part, {}), (dict, list)):
             raise ScenarioError(f"{file}: --set {key}: {part} is not a section")
         node = node.setdefault(part, {})
-    node[parts[-1]] = value
+    if isinstance(node, list):
+        last = parts[-1]
+        if not last.isdigit() or int(last) >= len(node):
+            raise ScenarioError(f"{file}: --set {key}: {last} is not an index of the list")
+        node[int(last)] = value
+    else:
+        node[parts[-1]] = value
 
 
 def parse_scenario(
@@ -494,6 +697,12 @@ def parse_scenario(
         raise ScenarioError(f"{file}: expected a YAML mapping of sections, got a {type(doc).__name__}")
     for key, raw in (overrides or {}).items():
         _apply_override(doc, key, raw, file)
+    if doc.get("groups"):
+        for key in ("initial", "reference", "regions"):
+            if key in doc:
+                line = located.line((key,))
+                where = f"{file}:{line}" if line else file
+                raise ScenarioError(f"{where}: {key}: not allowed with groups; give each group its own")
     scenario = conv.dataclass(Scenario, doc, ())
     if not scenario.name:
         scenario = dataclasses.replace(scenario, name=Path(file).stem)

@@ -28,6 +28,18 @@ How the shape term enters is a choice (``shape_mode``):
   the shape term pulls toward the region. Inside the region grad G_i = 0 and both modes are exactly
   eq. (20)-(21). The README has the study behind this choice.
 
+Detection range (§3.2: d "can be adjusted according to different target formation adaptively").
+With ``range_mode="fixed"`` every robot uses ``detection_range``. With ``"adaptive"`` each robot
+sets its own d_i from what it senses (decentralised; see :func:`adaptive_ranges`): N robots that
+repel out to d settle about d apart, and a hexagonal packing at spacing d covers (sqrt(3)/2) d^2 per
+robot, so the spacing that fills a region of area A with N robots is d* = sqrt(2 A / (sqrt(3) N)).
+Robot i does not know N; it estimates the formation's density near itself, rho_i = n_i / A_i (n_i:
+robots it senses within the horizon h that lie in its region, itself included; A_i: the area of its
+sensing disc that lies in the region, which it can compute because it knows the region), and
+targets d_i = kappa sqrt(2 / (sqrt(3) rho_i)). With kappa >= 1 the swarm is under slight pressure: it
+spreads until its density is N / A, which only the region's boundary stops, so it fills the region
+evenly. When robots fail, the survivors' rho_i drops and their d_i grows by sqrt(N / N_survivors).
+
 Decisions the paper leaves open are fields of :class:`ControllerParams`; see the README for the
 evidence behind the defaults.
 """
@@ -46,7 +58,9 @@ from swarm_mj.neighbors import neighbor_pairs
 
 FloatArray = NDArray[np.float64]
 BoolArray = NDArray[np.bool_]
+IntArray = NDArray[np.int64]
 ShapeMode = Literal["velocity", "force"]
+RangeMode = Literal["fixed", "adaptive"]
 
 
 @dataclass(frozen=True)
@@ -65,7 +79,31 @@ class ControllerParams:
         k_F: Leakage of eq. (21), 1/s. Paper: 0.5.
         apf_c: APF constant c of eq. (9), m^4/s^2 (so that k_q grad Psi is an acceleration).
             Not given by the paper.
-        detection_range: Detection range d of §3.2, m. Not given by the paper.
+        detection_range: Detection range d of §3.2, m, in ``"fixed"`` range mode (and the start value
+            of every d_i in ``"adaptive"`` mode). Not given by the paper.
+        range_mode: ``"fixed"`` (d = detection_range for all) or ``"adaptive"`` (each robot's own
+            d_i from the density it senses; see the module docstring).
+        range_factor: kappa of the adaptive rule: d_i = kappa times the spacing that fills the region
+            at the sensed density. Dimensionless.
+        sensing_horizon: How far a robot senses others to estimate the density, m; also the largest
+            adaptive d_i.
+        range_min: Smallest adaptive d_i, m.
+        range_time_constant: Time constant of the first-order filter on d_i, s (smooths the integer
+            neighbour counts).
+        apf_scales_with_range: In ``"adaptive"`` mode, scale robot i's APF constant as
+            c_i = apf_c (d_i / detection_range)^3, so that the repulsion at the edge of its range,
+            2 k_q c_i / d_i^3, is what it is at the fixed range: the formation then rearranges at
+            the same pace at every spacing (with a fixed c the push at 3.5 m spacing is 13 times
+            weaker than at 1.5 m and, against the velocity feedback k_v beta, too slow to refill).
+        boundary_images: In ``"adaptive"`` mode, robot i also repels the mirror image of itself in
+            the region's boundary (a virtual neighbour at twice its distance to the boundary, sensed
+            within d_i like a robot). Robots then keep about half a spacing inside the boundary, as
+            the centre of an equal-area cell does, instead of lining the rim.
+        apf_accel_max: In ``"adaptive"`` mode, bound on |k_q grad Psi_i| (robots, images and
+            obstacles together), m/s^2: with c_i growing like d_i^3 the near field would otherwise
+            saturate the actuators and hand the robot to the paper's runaway f_i.
+        obstacle_range: Robots that fail inert stay bodies; survivors' APF repels them within this
+            distance, m (they are not neighbours: they neither send velocities nor count for density).
         shape_mode: ``"velocity"`` or ``"force"`` (eq. 20 as written); see the module docstring.
         shape_speed_max: Bound on |v_is| in ``"velocity"`` mode, m/s.
         shape_accel_max: Bound on |k_g grad G_i| in ``"force"`` mode, m/s^2; ``inf`` applies
@@ -88,6 +126,15 @@ class ControllerParams:
     k_F: float = 0.5
     apf_c: float = 4.0
     detection_range: float = 1.5
+    range_mode: RangeMode = "fixed"
+    range_factor: float = 1.1
+    sensing_horizon: float = 6.0
+    range_min: float = 0.6
+    range_time_constant: float = 1.0
+    apf_scales_with_range: bool = True
+    boundary_images: bool = True
+    apf_accel_max: float = 10.0
+    obstacle_range: float = 1.0
     shape_mode: ShapeMode = "velocity"
     shape_speed_max: float = 2.0
     shape_accel_max: float = 4.0
@@ -110,9 +157,11 @@ class ControllerState(NamedTuple):
 
     Attributes:
         weights: RBF weights Phi_hat, (N, n, 2).
+        ranges: Detection ranges d_i, (N,), m; None means ``detection_range`` for all.
     """
 
     weights: FloatArray
+    ranges: FloatArray | None = None
 
 
 class Observation(NamedTuple):
@@ -121,18 +170,24 @@ class Observation(NamedTuple):
     Attributes:
         positions: p_i, (N, 2), m.
         velocities: v_i, (N, 2), m/s.
-        ref_position: p_r, (2,), m.
-        ref_velocity: v_r, (2,), m/s.
-        shape: The desired region at this time.
+        ref_position: p_r, (2,), m; with ``group``, one row per group, (G, 2).
+        ref_velocity: v_r, (2,), m/s; with ``group``, (G, 2).
+        shape: The desired region at this time; with ``group``, a tuple of G shapes.
         active: Robots that run the controller and can be sensed, (N,); others are ignored.
+        group: Group of each robot, (N,), indexing the rows of the reference and shapes; None for
+            one region for all.
+        obstacle: Bodies that are not formation members but that the survivors' range sensors see
+            (robots that failed inert), (N,); the APF repels them within ``obstacle_range``.
     """
 
     positions: FloatArray
     velocities: FloatArray
     ref_position: FloatArray
     ref_velocity: FloatArray
-    shape: regions.Shape
+    shape: regions.Shape | tuple[regions.Shape, ...]
     active: BoolArray
+    group: IntArray | None = None
+    obstacle: BoolArray | None = None
 
 
 class ControlOutput(NamedTuple):
@@ -143,7 +198,8 @@ class ControlOutput(NamedTuple):
         e_s: Velocity error e_is of eq. (15), (N, 2), m/s.
         f_hat: Network estimate Phi_i^T phi(mu_i) of f_i, (N, 2), m/s^2.
         degree: Neighbour count d_i, (N,).
-        pairs: Neighbour pairs (i, j) among all robots, each (P,).
+        pairs: Neighbour pairs (i, j) among all robots, each (P,) (i or j senses the other).
+        ranges: Detection range d_i used at this step, (N,), m (0 for inactive robots).
     """
 
     u: FloatArray
@@ -151,12 +207,14 @@ class ControlOutput(NamedTuple):
     f_hat: FloatArray
     degree: FloatArray
     pairs: tuple[NDArray[np.int64], NDArray[np.int64]]
+    ranges: FloatArray | None = None
 
 
 def initial_state(params: ControllerParams, n_robots: int) -> ControllerState:
-    """Zero RBF weights, as the paper starts."""
+    """Zero RBF weights, as the paper starts; every detection range at ``detection_range``."""
     n = len(rbf_centres(params))
-    return ControllerState(weights=np.zeros((n_robots, n, 2)))
+    return ControllerState(weights=np.zeros((n_robots, n, 2)),
+                           ranges=np.full(n_robots, params.detection_range))
 
 
 def _bounded(x: FloatArray, bound: float) -> FloatArray:
@@ -194,6 +252,24 @@ def apf_term(
     return u
 
 
+def apf_directed(
+    params: ControllerParams, p: FloatArray, i: IntArray, j: IntArray, q: FloatArray | None = None,
+    c: FloatArray | None = None,
+) -> FloatArray:
+    """The APF push on robot i from body j for directed pairs "i senses j", (N, 2).
+
+    The bodies are ``q`` (default: the robots themselves); only the robots i are pushed. ``c`` is
+    each robot's APF constant, (N,) (default: ``apf_c`` for all).
+    """
+    q = p if q is None else q
+    diff = p[i] - q[j]  # (P, 2)
+    r2 = np.maximum(np.einsum("pk,pk->p", diff, diff), params.min_distance**2)
+    c_i = params.apf_c if c is None else c[i]
+    u = np.zeros_like(p)
+    np.add.at(u, i, (2.0 * params.k_q * c_i / r2**2)[:, None] * diff)
+    return u
+
+
 def velocity_errors(
     params: ControllerParams,
     v: FloatArray,
@@ -201,14 +277,101 @@ def velocity_errors(
     i: NDArray[np.int64],
     j: NDArray[np.int64],
 ) -> tuple[FloatArray, FloatArray, FloatArray]:
-    """Local synchronisation error e_iv (eq. 13), tracking error e_ivr (eq. 14), degree d_i."""
+    """Local synchronisation error e_iv (eq. 13), tracking error e_ivr (eq. 14), degree d_i.
+
+    ``v_r`` is (2,) or one row per robot (N, 2).
+    """
     n = len(v)
     dv = v[i] - v[j]  # (P, 2)
     e_v = np.zeros_like(v)
     np.add.at(e_v, i, dv)
     np.add.at(e_v, j, -dv)
     degree = np.bincount(i, minlength=n) + np.bincount(j, minlength=n)
-    return e_v, v - v_r[None, :], degree.astype(np.float64)
+    return e_v, v - np.atleast_2d(v_r), degree.astype(np.float64)
+
+
+def velocity_errors_directed(
+    v: FloatArray, v_r: FloatArray, i: IntArray, j: IntArray
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """eq. (13)-(14) for directed pairs "i senses j" (each robot with its own range)."""
+    n = len(v)
+    e_v = np.zeros_like(v)
+    np.add.at(e_v, i, v[i] - v[j])
+    degree = np.bincount(i, minlength=n).astype(np.float64)
+    return e_v, v - np.atleast_2d(v_r), degree
+
+
+def boundary_image_push(
+    params: ControllerParams, shape: regions.Shape, rel: FloatArray, ranges: FloatArray, c: FloatArray
+) -> FloatArray:
+    """APF push from each robot's mirror image in the region boundary, (N, 2).
+
+    The distance to each boundary is the normalised level's first-order estimate (exact for circles
+    and rings), its direction the objective function's gradient. Only robots inside are pushed.
+    """
+    push = np.zeros_like(rel)
+    g, grad = regions.objectives(shape, rel)  # unit_gradient scaling: g ~ signed distance
+    rho_out, rho_in = regions.normalized_level(shape, rel)
+    dist = np.hypot(rel[:, 0], rel[:, 1])
+    bounds = [(1.0 - rho_out) * np.where(rho_out > 1e-12, dist / np.maximum(rho_out, 1e-300), shape.size)]
+    if shape.has_hole:
+        bounds.append((rho_in - 1.0) * np.where(rho_in > 1e-12, dist / np.maximum(rho_in, 1e-300),
+                                                min(shape.a_in, shape.b_in)))
+    for m, gap in enumerate(bounds):
+        normal = grad[:, m] / np.maximum(np.linalg.norm(grad[:, m], axis=1, keepdims=True), 1e-12)
+        r = np.maximum(2.0 * gap, params.min_distance)  # distance to the image
+        near = (gap > 0) & (r <= ranges)
+        push[near] -= (2.0 * params.k_q * c[near] / r[near] ** 3)[:, None] * normal[near]
+    return push
+
+
+def unit_disc_points(k: int = 256) -> FloatArray:
+    """k nearly uniform points in the unit disc (a sunflower pattern), (k, 2); deterministic."""
+    n = np.arange(k) + 0.5
+    r = np.sqrt(n / k)
+    theta = np.pi * (3.0 - np.sqrt(5.0)) * n
+    return np.stack([r * np.cos(theta), r * np.sin(theta)], axis=1)
+
+
+_DISC = unit_disc_points()
+DENSITY_TOLERANCE = 0.05  # robots on the boundary count as in the region (fraction of its size)
+
+
+def adaptive_ranges(
+    params: ControllerParams,
+    p: FloatArray,
+    rel_of: list[tuple[NDArray[np.bool_], regions.Shape, FloatArray]],
+) -> FloatArray:
+    """The adaptive rule's target d_i for each robot, (N_a,), m (see the module docstring).
+
+    Args:
+        params: ``range_factor`` kappa, ``sensing_horizon`` h, ``range_min``.
+        p: Positions of the robots that sense one another, (N_a, 2).
+        rel_of: For each group: its members (N_a,) mask, its shape and its reference point (2,).
+
+    d_i = kappa sqrt(2 A_i / (sqrt(3) n_i)), with n_i the robots within h of robot i (itself
+    included) that lie in robot i's region and A_i = |disc(p_i, h) & region|. A robot that senses no
+    one in its region (or whose disc misses the region) uses h.
+    """
+    h = params.sensing_horizon
+    n_a = len(p)
+    count = np.zeros(n_a)
+    area = np.zeros(n_a)
+    li, lj = neighbor_pairs(p, h)
+    for members, shape, ref in rel_of:
+        in_region = regions.inside(shape, p - ref[None, :], DENSITY_TOLERANCE)  # (N_a,)
+        mine = np.flatnonzero(members)
+        # robots sensed by robot i that lie in i's region, i included
+        count[mine] += in_region[mine]
+        a_side, b_side = members[li], members[lj]
+        np.add.at(count, li[a_side], in_region[lj[a_side]])
+        np.add.at(count, lj[b_side], in_region[li[b_side]])
+        pts = p[mine][:, None, :] + h * _DISC[None, :, :]  # (M, K, 2)
+        inside = regions.inside(shape, pts.reshape(-1, 2) - ref[None, :], DENSITY_TOLERANCE)
+        area[mine] = np.pi * h * h * inside.reshape(len(mine), -1).mean(axis=1)
+    spacing = np.sqrt(2.0 * area / (np.sqrt(3.0) * np.maximum(count, 1.0)))
+    target = np.where((count > 0) & (area > 0), params.range_factor * spacing, h)
+    return np.clip(target, params.range_min, h)
 
 
 def rbf_features(centres: FloatArray, width: float, mu: FloatArray) -> FloatArray:
@@ -221,6 +384,21 @@ def rbf_features(centres: FloatArray, width: float, mu: FloatArray) -> FloatArra
     return np.exp(-np.maximum(d2, 0.0) / width**2)
 
 
+_GroupTargets = list[tuple[NDArray[np.bool_], regions.Shape, FloatArray, FloatArray]]
+
+
+def _targets(obs: Observation, idx: IntArray) -> _GroupTargets:
+    """Per group among the robots ``idx``: members mask (N_a,), shape, p_r (2,), v_r (2,)."""
+    if obs.group is None:
+        assert isinstance(obs.shape, regions.Shape)
+        return [(np.ones(len(idx), bool), obs.shape, np.asarray(obs.ref_position),
+                 np.asarray(obs.ref_velocity))]
+    assert not isinstance(obs.shape, regions.Shape)
+    group = obs.group[idx]
+    return [(group == g, obs.shape[g], obs.ref_position[g], obs.ref_velocity[g])
+            for g in np.unique(group)]
+
+
 def step(
     params: ControllerParams,
     centres: FloatArray,
@@ -228,12 +406,13 @@ def step(
     obs: Observation,
     dt: float,
 ) -> tuple[ControlOutput, ControllerState]:
-    """One control step: the law (20) and one explicit-Euler step of the adaptive law (21).
+    """One control step: the law (20), one explicit-Euler step of the adaptive law (21) and, in
+    ``"adaptive"`` range mode, one filter step of the detection ranges.
 
     Args:
         params: Gains and design choices.
         centres: RBF centres from :func:`rbf_centres`, (n, 4).
-        state: Current RBF weights.
+        state: Current RBF weights and detection ranges.
         obs: What the robots sense.
         dt: Control period, s (the weights are integrated over it).
 
@@ -242,12 +421,53 @@ def step(
     """
     active = obs.active
     idx = np.flatnonzero(active)
+    n = len(obs.positions)
     p = obs.positions[idx]  # (N_a, 2)
     v = obs.velocities[idx]
-    li, lj = neighbor_pairs(p, params.detection_range)
+    groups = _targets(obs, idx)
+    ranges_all = state.ranges if state.ranges is not None else np.full(n, params.detection_range)
+    if len(groups) == 1:
+        _, shape_g, p_r, v_r = groups[0]
+        shape = shape_term(params, shape_g, p - p_r[None, :])  # (N_a, 2)
+    else:
+        shape = np.zeros_like(p)
+        v_r = np.zeros_like(v)
+        for members, shape_g, p_r_g, v_r_g in groups:
+            shape[members] = shape_term(params, shape_g, p[members] - p_r_g[None, :])
+            v_r[members] = v_r_g
 
-    e_v, e_vr, degree = velocity_errors(params, v, obs.ref_velocity, li, lj)
-    shape = shape_term(params, obs.shape, p - obs.ref_position[None, :])  # (N_a, 2)
+    if params.range_mode == "fixed":
+        ranges = np.full(len(idx), params.detection_range)
+        li, lj = neighbor_pairs(p, params.detection_range)
+        e_v, e_vr, degree = velocity_errors(params, v, v_r, li, lj)
+        apf = apf_term(params, p, li, lj)
+        out_pairs = (idx[li], idx[lj])
+    else:
+        ranges = ranges_all[idx]  # (N_a,)
+        ui, uj = neighbor_pairs(p, float(ranges.max()) if len(ranges) else 0.0)
+        dist = np.linalg.norm(p[ui] - p[uj], axis=1)
+        mi, mj = dist <= ranges[ui], dist <= ranges[uj]  # i senses j / j senses i
+        di = np.concatenate([ui[mi], uj[mj]])  # directed "di senses dj"
+        dj = np.concatenate([uj[mi], ui[mj]])
+        e_v, e_vr, degree = velocity_errors_directed(v, v_r, di, dj)
+        c = params.apf_c * (ranges / params.detection_range) ** 3 if params.apf_scales_with_range else None
+        apf = apf_directed(params, p, di, dj, c=c)
+        either = mi | mj
+        out_pairs = (idx[ui[either]], idx[uj[either]])
+        if params.boundary_images:
+            c_all = c if c is not None else np.full(len(idx), params.apf_c)
+            for members, shape_g, p_r_g, _ in groups:
+                apf[members] += boundary_image_push(params, shape_g, p[members] - p_r_g[None, :],
+                                                    ranges[members], c_all[members])
+
+    if obs.obstacle is not None and np.any(obs.obstacle):
+        q = obs.positions[obs.obstacle]  # (N_o, 2)
+        diff = p[:, None, :] - q[None, :, :]
+        oi, oj = np.nonzero(np.einsum("ijk,ijk->ij", diff, diff) <= params.obstacle_range**2)
+        apf = apf + apf_directed(params, p, oi, oj, q)
+
+    if params.range_mode == "adaptive":
+        apf = _bounded(apf, params.apf_accel_max)
     if params.shape_mode == "velocity":
         e_vr = e_vr - shape  # eq. (14) about v_r + v_is
     e_s = e_v + params.beta * e_vr  # eq. (15), (N_a, 2)
@@ -255,7 +475,7 @@ def step(
     u = -params.k_v * e_s
     if params.shape_mode == "force":
         u += shape
-    u += apf_term(params, p, li, lj)
+    u += apf
 
     weights = state.weights[idx]  # (N_a, n, 2)
     if params.network:
@@ -270,13 +490,21 @@ def step(
         f_hat = np.zeros_like(v)
         new_weights = weights
 
-    n = len(obs.positions)
+    new_ranges_all = ranges_all.copy()
+    if params.range_mode == "adaptive" and len(idx):
+        target = adaptive_ranges(params, p, [(m, sh, pr) for m, sh, pr, _ in groups])
+        alpha = min(1.0, dt / params.range_time_constant)
+        new_ranges_all[idx] = ranges + alpha * (target - ranges)
+
     full = np.zeros((n, 2))
     out_u, out_e, out_f = full.copy(), full.copy(), full.copy()
     out_u[idx], out_e[idx], out_f[idx] = u, e_s, f_hat
     out_deg = np.zeros(n)
     out_deg[idx] = degree
+    out_ranges = np.zeros(n)
+    out_ranges[idx] = ranges
     all_weights = state.weights.copy()
     all_weights[idx] = new_weights
-    output = ControlOutput(u=out_u, e_s=out_e, f_hat=out_f, degree=out_deg, pairs=(idx[li], idx[lj]))
-    return output, ControllerState(weights=all_weights)
+    output = ControlOutput(u=out_u, e_s=out_e, f_hat=out_f, degree=out_deg, pairs=out_pairs,
+                           ranges=out_ranges)
+    return output, ControllerState(weights=all_weights, ranges=new_ranges_all)

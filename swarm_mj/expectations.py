@@ -32,6 +32,15 @@ METRICS: dict[str, str] = {
     "estimation_error": "RMS over live robots of |Phi_hat^T phi - f_i|, m/s^2",
     "estimation_error_isolated": "the same over robots with no neighbour (NaN if none), m/s^2",
     "saturated_fraction": "fraction of live robots whose actuator force is at its limit on an axis",
+    "live_robots": "number of robots still working (not failed)",
+    "mean_sq_radius": "mean over live robots of (r/R)^2, r/R their normalised distance from the region's "
+    "centre (eq. 8 level); 0.5 for an evenly filled disc, -> 1 when they crowd the rim",
+    "largest_gap": "diameter of the largest empty circle centred in the region, over the hexagonal "
+    "spacing sqrt(2A/(sqrt(3)N)) of its N live robots (worst formation; grid of spacing/5, every 0.1 s)",
+    "density": "live robots inside their regions per m^2 of region (merged regions counted once)",
+    "density_change": "density over the density just before the first merge, minus 1 (NaN before)",
+    "merge_time": "time the first merge started, s (NaN before)",
+    "mean_range": "mean detection range d_i of the live robots, m",
 }
 
 _OPS: dict[str, Callable[[NDArray[np.float64], float], NDArray[np.bool_]]] = {

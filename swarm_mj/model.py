@@ -24,7 +24,6 @@ from swarm_mj.config import Scenario
 from swarm_mj.initial import sample_initial_state
 
 WALL_HALF_HEIGHT = 0.5  # m; walls are boxes tall enough to meet the robots' spheres at z = 0
-ROBOT_RGBA = (0.85, 0.25, 0.2, 1.0)
 WALL_RGBA = (0.45, 0.45, 0.5, 1.0)
 _SOLVERS = {"CG": mujoco.mjtSolver.mjSOL_CG, "Newton": mujoco.mjtSolver.mjSOL_NEWTON,
             "PGS": mujoco.mjtSolver.mjSOL_PGS}
@@ -42,6 +41,7 @@ def build_spec(scenario: Scenario) -> mujoco.MjSpec:
     # The largest force the plant may need is bounded by the speed limit; keep the viewer scaled.
     spec.stat.extent = float(max(scenario.initial.size) * 2)
 
+    colours = [(*g.color, 1.0) for g in scenario.group_list() for _ in range(g.count)]
     for i in range(r.count):
         body = spec.worldbody.add_body(name=f"robot{i}")
         body.add_joint(name=f"robot{i}/x", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[1, 0, 0])
@@ -52,7 +52,7 @@ def build_spec(scenario: Scenario) -> mujoco.MjSpec:
             size=[r.radius, 0, 0],
             mass=r.mass,
             condim=1,  # frictionless contacts: the paper's robots have no friction model
-            rgba=list(ROBOT_RGBA),
+            rgba=list(colours[i]),  # the robot's group colour
         )
         for axis in ("x", "y"):
             act = spec.add_actuator(name=f"robot{i}/u{axis}", target=f"robot{i}/{axis}",

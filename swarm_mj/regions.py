@@ -184,10 +184,13 @@ def violation(shape: Shape, rel: FloatArray) -> FloatArray:
     """
     rho_out, rho_in = normalized_level(shape, rel)
     q = _region_frame(shape, rel)
-    theta_r = np.hypot(q[:, 0], q[:, 1]) / np.maximum(rho_out, 1e-12)  # boundary radius on the ray
+    dist = np.hypot(q[:, 0], q[:, 1])
+    # Boundary radius on the ray through the robot; at the centre the ray is undefined: use the
+    # smallest radius.
+    theta_r = np.where(rho_out > 1e-12, dist / np.maximum(rho_out, 1e-300), shape.size)
     out = np.maximum(0.0, rho_out - 1.0) * theta_r
     if shape.has_hole:
-        r_in = np.hypot(q[:, 0], q[:, 1]) / np.maximum(rho_in, 1e-12)
+        r_in = np.where(rho_in > 1e-12, dist / np.maximum(rho_in, 1e-300), min(shape.a_in, shape.b_in))
         out = out + np.maximum(0.0, 1.0 - rho_in) * r_in
     return out
 
@@ -228,3 +231,34 @@ class RegionSchedule:
         if k == 0 or e.blend <= 0.0 or t >= e.start + e.blend:
             return e.shape
         return entries[k - 1].shape.lerp(e.shape, smoothstep((t - e.start) / e.blend))
+
+
+def expected_spacing(area: float, count: int) -> float:
+    """Spacing of ``count`` robots in a hexagonal packing that covers ``area``, m.
+
+    Each robot of a hexagonal lattice at spacing a covers (sqrt(3)/2) a^2, so a = sqrt(2 A / (sqrt(3) N)).
+    """
+    return float(np.sqrt(2.0 * area / (np.sqrt(3.0) * max(count, 1))))
+
+
+def grid_points(shape: Shape, step: float) -> FloatArray:
+    """Points of a square grid of pitch ``step`` that lie in the region, relative to p_r, (K, 2)."""
+    ext = max(shape.a, shape.b)
+    axis = np.arange(-ext, ext + 0.5 * step, step)
+    xx, yy = np.meshgrid(axis, axis)
+    pts = np.stack([xx.ravel(), yy.ravel()], axis=1)
+    return pts[inside(shape, pts, 0.0)]
+
+
+def largest_empty_circle(shape: Shape, rel: FloatArray, step: float) -> float:
+    """Diameter of the largest circle centred in the region that holds no robot, m.
+
+    Evaluated on a grid of pitch ``step`` (an underestimate by at most step * sqrt(2)). ``rel`` are
+    robot positions relative to p_r, (N, 2); with no robot, the region's largest diameter.
+    """
+    pts = grid_points(shape, step)  # (K, 2)
+    if len(rel) == 0 or len(pts) == 0:
+        return float(2.0 * max(shape.a, shape.b))
+    d2 = (np.einsum("kc,kc->k", pts, pts)[:, None] - 2.0 * pts @ rel.T
+          + np.einsum("nc,nc->n", rel, rel)[None, :])  # (K, N)
+    return float(2.0 * np.sqrt(max(0.0, float(np.max(np.min(d2, axis=1))))))

@@ -18,7 +18,8 @@ from numpy.typing import NDArray
 
 from swarm_mj import controller as ctl
 from swarm_mj import regions
-from swarm_mj.config import Dynamics, Scenario
+from swarm_mj.config import Dynamics, FailEvent, Scenario
+from swarm_mj.events import Formations, choose_failures
 from swarm_mj.expectations import METRICS, CheckResult, evaluate, parse_expectation
 from swarm_mj.initial import sample_initial_state
 from swarm_mj.model import ModelIndex, build_spec, index_model
@@ -30,6 +31,8 @@ Status = Literal["completed", "diverged", "interrupted"]
 ProgressFn = Callable[[float, float, dict[str, float]], None]
 
 INSIDE_TOLERANCE = 0.05  # fraction of the region's size (issue #2)
+COVERAGE_EVERY = 10  # control steps between evaluations of the coverage metrics (cost ~1 ms each)
+GRID_PER_SPACING = 5  # grid points per expected spacing for the largest empty circle
 _WARNINGS = (
     (mujoco.mjtWarning.mjWARN_BADQACC, "MuJoCo reported a bad acceleration"),
     (mujoco.mjtWarning.mjWARN_CNSTRFULL, "MuJoCo's constraint arena overflowed"),
@@ -50,6 +53,11 @@ class RunResult:
         region: Region parameters (a, b, a_in, b_in, angle) of :class:`swarm_mj.regions.Shape`,
             relative to p_r, (T, 5), m and rad.
         active: Robots alive (running and sensed), (T, N).
+        group: Group index of each robot, (N,) (see ``scenario.group_list()`` for names, colours).
+        group_regions: Each group's region (a, b, a_in, b_in, angle), (T, G, 5); ``region`` is group 0's.
+        group_refs: Each group's reference point, (T, G, 2), m; ``ref_positions`` is group 0's.
+        inert: Robots that failed inert (passive bodies), (T, N).
+        ranges: Detection range d_i of each live robot, (T, N), m (0 when not live).
         metrics: Metric name -> (T,) series (see :data:`swarm_mj.expectations.METRICS`).
         checks: Outcome of each of the scenario's expectations.
         status: ``completed``, ``diverged`` or ``interrupted``.
@@ -65,6 +73,11 @@ class RunResult:
     region: FloatArray
     active: NDArray[np.bool_]
     metrics: dict[str, FloatArray]
+    group: NDArray[np.int64] = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
+    group_regions: FloatArray = field(default_factory=lambda: np.zeros((0, 1, 5)))
+    group_refs: FloatArray = field(default_factory=lambda: np.zeros((0, 1, 2)))
+    inert: NDArray[np.bool_] = field(default_factory=lambda: np.zeros((0, 0), dtype=bool))
+    ranges: FloatArray = field(default_factory=lambda: np.zeros((0, 0)))
     checks: list[CheckResult] = field(default_factory=list)
     status: Status = "completed"
     message: str = ""
@@ -165,7 +178,17 @@ class Simulation:
         self.centres = ctl.rbf_centres(self.params)
         self.state = ctl.initial_state(self.params, n)
         self.schedule = scenario.schedule()
+        self.formations = Formations(scenario)
+        self.group = np.asarray(scenario.group_of_robot(), dtype=np.int64)  # (N,)
         self.active = np.ones(n, dtype=bool)
+        self.inert = np.zeros(n, dtype=bool)
+        self.damping = np.zeros(n)  # 1/s, on inert bodies
+        self._failures: list[tuple[int, FailEvent]] = [
+            (k, ev.fail) for k, ev in enumerate(scenario.events) if ev.fail is not None
+        ]
+        self._coverage: dict[str, float] = {}
+        self._density_before = float("nan")
+        self._samples = 0
         self.control_every = int(round(sim.control_period / sim.timestep))
         walls = scenario.walls
         self._wall_lo = np.array([[w.center[0] - w.size[0] / 2, w.center[1] - w.size[1] / 2] for w in walls])
@@ -174,10 +197,30 @@ class Simulation:
     # --- what the robots know ------------------------------------------------------------------
 
     def reference(self, t: float) -> tuple[FloatArray, FloatArray]:
-        """p_r(t) and v_r(t) of eq. (4) for a constant a_r."""
-        ref = self.scenario.reference
-        p0, v0, a = (np.asarray(x, dtype=np.float64) for x in (ref.position, ref.velocity, ref.acceleration))
-        return p0 + v0 * t + 0.5 * a * t * t, v0 + a * t
+        """p_r(t) and v_r(t) of eq. (4) of the first group (of all robots without groups)."""
+        return self.formations.reference(0, t)
+
+    # --- events --------------------------------------------------------------------------------
+
+    def _fail_due(self, t: float) -> None:
+        """Apply the failures due at time t (their robots stop being controlled and sensed)."""
+        due = [(k, ev) for k, ev in self._failures if t >= ev.time - 1e-9]
+        if not due:
+            return
+        self._failures = [(k, ev) for k, ev in self._failures if t < ev.time - 1e-9]
+        names = self.formations.names
+        for k, ev in due:
+            chosen = choose_failures(ev, k, self.scenario.seed, self.active, self.group, names)
+            self.active[chosen] = False
+            if ev.mode == "inert":
+                self.inert[chosen] = True
+                self.damping[chosen] = ev.damping
+            else:  # gone from the world: no contacts, at rest, no forces
+                geoms = self.index.robot_geom[chosen]
+                self.model.geom_contype[geoms] = 0
+                self.model.geom_conaffinity[geoms] = 0
+                self.data.qvel[self.index.dof[chosen].ravel()] = 0.0
+            self.data.ctrl[self.index.ctrl[chosen].ravel()] = 0.0
 
     def positions(self) -> FloatArray:
         return self.data.qpos[self.index.qpos]  # (N, 2)
@@ -202,11 +245,11 @@ class Simulation:
         robot_robot = int(np.count_nonzero(np.all(owner >= 0, axis=1)))
         return robot_robot, ncon - robot_robot
 
-    def _sample(self, t: float, out: ctl.ControlOutput, shape: regions.Shape, p_r: FloatArray,
-                v_r: FloatArray, p: FloatArray, v: FloatArray, contacts: tuple[int, int]) -> dict[str, float]:
+    def _sample(self, t: float, out: ctl.ControlOutput, shapes: tuple[regions.Shape, ...],
+                refs: FloatArray, v_refs: FloatArray, p: FloatArray, v: FloatArray,
+                contacts: tuple[int, int]) -> dict[str, float]:
         live = self.active
-        pl, vl = p[live], v[live]
-        rel = pl - p_r[None, :]
+        pl, vl, gl = p[live], v[live], self.group[live]
         radius = self.scenario.robots.radius
         metric_range = max(self.params.detection_range, 4.0 * radius)
         i, j = neighbor_pairs(pl, metric_range)
@@ -214,19 +257,60 @@ class Simulation:
         f_err = out.f_hat[live] - self.plant.f(vl)
         robots = self.scenario.robots
         force = robots.mass * out.u[live]  # what the motors are asked for, N
+        inside = np.zeros(len(pl), dtype=bool)
+        violation = np.zeros(len(pl))
+        rho = np.zeros(len(pl))
+        for g in np.unique(gl):
+            mine = gl == g
+            rel = pl[mine] - refs[g][None, :]
+            inside[mine] = regions.inside(shapes[g], rel, INSIDE_TOLERANCE)
+            violation[mine] = regions.violation(shapes[g], rel)
+            rho[mine] = regions.normalized_level(shapes[g], rel)[0]
+        v_r = v_refs[gl] if len(gl) else np.zeros((0, 2))
+
+        # One formation per region: a merged set of groups counts once.
+        label = np.asarray(self.formations.formation_of_group())
+        formations = np.unique(label[gl]) if len(gl) else np.zeros(0, dtype=np.int64)
+        area = sum(shapes[f].area for f in formations)
+        density = float(np.count_nonzero(inside) / area) if area > 0 else float("nan")
+        merge_start = self.formations.merge_start
+        if merge_start is None:
+            self._density_before = density
+            density_change = float("nan")
+        else:
+            density_change = density / self._density_before - 1.0
+
+        if self._samples % COVERAGE_EVERY == 0 or not self._coverage:
+            gap = 0.0
+            for f in formations:
+                members = label[gl] == f
+                spacing = regions.expected_spacing(shapes[f].area, int(np.count_nonzero(members)))
+                lec = regions.largest_empty_circle(shapes[f], pl[members] - refs[f][None, :],
+                                                   spacing / GRID_PER_SPACING)
+                gap = max(gap, lec / spacing)
+            self._coverage = {"largest_gap": gap if len(formations) else float("nan")}
+        self._samples += 1
+        mean = (lambda x: float(np.mean(x))) if len(pl) else (lambda x: float("nan"))
         return {
-            "inside_fraction": float(np.mean(regions.inside(shape, rel, INSIDE_TOLERANCE))),
-            "max_violation": float(np.max(regions.violation(shape, rel))),
+            "inside_fraction": mean(inside),
+            "max_violation": float(np.max(violation)) if len(pl) else float("nan"),
             "min_distance": min_distance,
             "robot_robot_contacts": float(contacts[0]),
             "robot_wall_contacts": float(contacts[1]),
             "wall_penetrations": float(self._wall_overlaps(pl)),
-            "mean_speed_error": float(np.mean(np.linalg.norm(vl - v_r[None, :], axis=1))),
-            "consensus_error": float(np.sqrt(np.mean(np.sum(out.e_s[live] ** 2, axis=1)))),
+            "mean_speed_error": mean(np.linalg.norm(vl - v_r, axis=1)),
+            "consensus_error": float(np.sqrt(mean(np.sum(out.e_s[live] ** 2, axis=1)))),
             "weight_norm": float(np.linalg.norm(self.state.weights)),
-            "estimation_error": float(np.sqrt(np.mean(np.sum(f_err**2, axis=1)))),
+            "estimation_error": float(np.sqrt(mean(np.sum(f_err**2, axis=1)))),
             "estimation_error_isolated": _rms_norm(f_err[out.degree[live] == 0]),
-            "saturated_fraction": float(np.mean(np.any(np.abs(force) >= robots.force_limit, axis=1))),
+            "saturated_fraction": mean(np.any(np.abs(force) >= robots.force_limit, axis=1)),
+            "live_robots": float(len(pl)),
+            "mean_sq_radius": mean(rho**2),
+            "largest_gap": self._coverage["largest_gap"],
+            "density": density,
+            "density_change": density_change,
+            "merge_time": float("nan") if merge_start is None else merge_start,
+            "mean_range": mean(out.ranges[live]) if out.ranges is not None else float("nan"),
         }
 
     def _divergence(self, t: float, p: FloatArray, v: FloatArray) -> str:
@@ -265,8 +349,11 @@ class Simulation:
         pos: list[FloatArray] = []
         vel: list[FloatArray] = []
         refs: list[FloatArray] = []
-        shapes: list[tuple[float, float, float, float, float]] = []
+        shapes: list[list[tuple[float, float, float, float, float]]] = []
         alive: list[NDArray[np.bool_]] = []
+        inert: list[NDArray[np.bool_]] = []
+        ranges: list[FloatArray] = []
+        n_groups = len(self.formations.groups)
         series: dict[str, list[float]] = {k: [] for k in METRICS}
         status: Status = "completed"
         message = ""
@@ -285,19 +372,30 @@ class Simulation:
                     if message:
                         status = "diverged"
                         break
-                    p_r, v_r = self.reference(t)
-                    shape = self.schedule.shape_at(t)
-                    obs = ctl.Observation(p, v, p_r, v_r, shape, self.active)
+                    self._fail_due(t)
+                    self.formations.update(t)
+                    p_refs, v_refs = self.formations.references(t)  # (G, 2) each
+                    group_shapes = self.formations.shapes(t)
+                    obstacle = self.inert if self.inert.any() else None
+                    if n_groups == 1:
+                        obs = ctl.Observation(p, v, p_refs[0], v_refs[0], group_shapes[0], self.active,
+                                              obstacle=obstacle)
+                    else:
+                        obs = ctl.Observation(p, v, p_refs, v_refs, group_shapes, self.active,
+                                              group=self.group, obstacle=obstacle)
                     out, new_state = ctl.step(self.params, self.centres, self.state, obs, control_dt)
-                    sample = self._sample(t, out, shape, p_r, v_r, p, v, (contacts[0], contacts[1]))
+                    sample = self._sample(t, out, group_shapes, p_refs, v_refs, p, v,
+                                          (contacts[0], contacts[1]))
                     self.state = new_state
                     d.ctrl[idx.ctrl] = mass * out.u
                     times.append(t)
                     pos.append(p)
                     vel.append(v)
-                    refs.append(p_r)
-                    shapes.append((shape.a, shape.b, shape.a_in, shape.b_in, shape.angle))
+                    refs.append(p_refs)
+                    shapes.append([(sh.a, sh.b, sh.a_in, sh.b_in, sh.angle) for sh in group_shapes])
                     alive.append(self.active.copy())
+                    inert.append(self.inert.copy())
+                    ranges.append(out.ranges if out.ranges is not None else np.zeros(len(p)))
                     for key, value in sample.items():
                         series[key].append(value)
                     contacts = [0, 0]
@@ -308,7 +406,11 @@ class Simulation:
                 if k == n_steps:
                     break
                 v_now = d.qvel[idx.dof]
-                d.qfrc_applied[idx.dof] = mass * self.plant.accel(t, v_now)
+                accel = self.plant.accel(t, v_now)
+                if not self.active.all():  # failed robots: no drive, no disturbance
+                    accel[~self.active] = 0.0
+                    accel[self.inert] = -self.damping[self.inert, None] * v_now[self.inert]
+                d.qfrc_applied[idx.dof] = mass * accel
                 mujoco.mj_step(m, d)
                 if d.ncon:
                     rr, rw = self._contacts()
@@ -321,15 +423,22 @@ class Simulation:
             mujoco.set_mju_user_warning(previous_handler)
         wall = wallclock.perf_counter() - started
         n = sc.robots.count
+        group_refs = np.asarray(refs).reshape(-1, n_groups, 2)
+        group_regions = np.asarray(shapes).reshape(-1, n_groups, 5)
         result = RunResult(
             scenario=sc,
             times=np.asarray(times),
             positions=np.asarray(pos).reshape(-1, n, 2),
             velocities=np.asarray(vel).reshape(-1, n, 2),
-            ref_positions=np.asarray(refs).reshape(-1, 2),
-            region=np.asarray(shapes).reshape(-1, 5),
+            ref_positions=group_refs[:, 0],
+            region=group_regions[:, 0],
             active=np.asarray(alive).reshape(-1, n),
             metrics={k: np.asarray(v) for k, v in series.items()},
+            group=self.group.copy(),
+            group_regions=group_regions,
+            group_refs=group_refs,
+            inert=np.asarray(inert).reshape(-1, n),
+            ranges=np.asarray(ranges).reshape(-1, n),
             status=status,
             message=message,
             wall_time=wall,
