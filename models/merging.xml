@@ -1,0 +1,719 @@
+<mujoco model="merging">
+  <compiler angle="radian"/>
+
+  <option gravity="0 0 0" solver="CG"/>
+
+  <size nkey="1"/>
+
+  <statistic extent="80"/>
+
+  <worldbody>
+    <body name="robot0">
+      <joint name="robot0/x" type="slide" axis="1 0 0"/>
+      <joint name="robot0/y" type="slide" axis="0 1 0"/>
+      <geom name="robot0/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot1">
+      <joint name="robot1/x" type="slide" axis="1 0 0"/>
+      <joint name="robot1/y" type="slide" axis="0 1 0"/>
+      <geom name="robot1/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot2">
+      <joint name="robot2/x" type="slide" axis="1 0 0"/>
+      <joint name="robot2/y" type="slide" axis="0 1 0"/>
+      <geom name="robot2/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot3">
+      <joint name="robot3/x" type="slide" axis="1 0 0"/>
+      <joint name="robot3/y" type="slide" axis="0 1 0"/>
+      <geom name="robot3/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot4">
+      <joint name="robot4/x" type="slide" axis="1 0 0"/>
+      <joint name="robot4/y" type="slide" axis="0 1 0"/>
+      <geom name="robot4/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot5">
+      <joint name="robot5/x" type="slide" axis="1 0 0"/>
+      <joint name="robot5/y" type="slide" axis="0 1 0"/>
+      <geom name="robot5/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot6">
+      <joint name="robot6/x" type="slide" axis="1 0 0"/>
+      <joint name="robot6/y" type="slide" axis="0 1 0"/>
+      <geom name="robot6/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot7">
+      <joint name="robot7/x" type="slide" axis="1 0 0"/>
+      <joint name="robot7/y" type="slide" axis="0 1 0"/>
+      <geom name="robot7/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot8">
+      <joint name="robot8/x" type="slide" axis="1 0 0"/>
+      <joint name="robot8/y" type="slide" axis="0 1 0"/>
+      <geom name="robot8/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot9">
+      <joint name="robot9/x" type="slide" axis="1 0 0"/>
+      <joint name="robot9/y" type="slide" axis="0 1 0"/>
+      <geom name="robot9/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot10">
+      <joint name="robot10/x" type="slide" axis="1 0 0"/>
+      <joint name="robot10/y" type="slide" axis="0 1 0"/>
+      <geom name="robot10/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot11">
+      <joint name="robot11/x" type="slide" axis="1 0 0"/>
+      <joint name="robot11/y" type="slide" axis="0 1 0"/>
+      <geom name="robot11/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot12">
+      <joint name="robot12/x" type="slide" axis="1 0 0"/>
+      <joint name="robot12/y" type="slide" axis="0 1 0"/>
+      <geom name="robot12/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot13">
+      <joint name="robot13/x" type="slide" axis="1 0 0"/>
+      <joint name="robot13/y" type="slide" axis="0 1 0"/>
+      <geom name="robot13/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot14">
+      <joint name="robot14/x" type="slide" axis="1 0 0"/>
+      <joint name="robot14/y" type="slide" axis="0 1 0"/>
+      <geom name="robot14/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot15">
+      <joint name="robot15/x" type="slide" axis="1 0 0"/>
+      <joint name="robot15/y" type="slide" axis="0 1 0"/>
+      <geom name="robot15/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot16">
+      <joint name="robot16/x" type="slide" axis="1 0 0"/>
+      <joint name="robot16/y" type="slide" axis="0 1 0"/>
+      <geom name="robot16/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot17">
+      <joint name="robot17/x" type="slide" axis="1 0 0"/>
+      <joint name="robot17/y" type="slide" axis="0 1 0"/>
+      <geom name="robot17/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot18">
+      <joint name="robot18/x" type="slide" axis="1 0 0"/>
+      <joint name="robot18/y" type="slide" axis="0 1 0"/>
+      <geom name="robot18/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot19">
+      <joint name="robot19/x" type="slide" axis="1 0 0"/>
+      <joint name="robot19/y" type="slide" axis="0 1 0"/>
+      <geom name="robot19/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot20">
+      <joint name="robot20/x" type="slide" axis="1 0 0"/>
+      <joint name="robot20/y" type="slide" axis="0 1 0"/>
+      <geom name="robot20/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot21">
+      <joint name="robot21/x" type="slide" axis="1 0 0"/>
+      <joint name="robot21/y" type="slide" axis="0 1 0"/>
+      <geom name="robot21/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot22">
+      <joint name="robot22/x" type="slide" axis="1 0 0"/>
+      <joint name="robot22/y" type="slide" axis="0 1 0"/>
+      <geom name="robot22/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot23">
+      <joint name="robot23/x" type="slide" axis="1 0 0"/>
+      <joint name="robot23/y" type="slide" axis="0 1 0"/>
+      <geom name="robot23/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot24">
+      <joint name="robot24/x" type="slide" axis="1 0 0"/>
+      <joint name="robot24/y" type="slide" axis="0 1 0"/>
+      <geom name="robot24/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot25">
+      <joint name="robot25/x" type="slide" axis="1 0 0"/>
+      <joint name="robot25/y" type="slide" axis="0 1 0"/>
+      <geom name="robot25/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot26">
+      <joint name="robot26/x" type="slide" axis="1 0 0"/>
+      <joint name="robot26/y" type="slide" axis="0 1 0"/>
+      <geom name="robot26/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot27">
+      <joint name="robot27/x" type="slide" axis="1 0 0"/>
+      <joint name="robot27/y" type="slide" axis="0 1 0"/>
+      <geom name="robot27/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot28">
+      <joint name="robot28/x" type="slide" axis="1 0 0"/>
+      <joint name="robot28/y" type="slide" axis="0 1 0"/>
+      <geom name="robot28/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot29">
+      <joint name="robot29/x" type="slide" axis="1 0 0"/>
+      <joint name="robot29/y" type="slide" axis="0 1 0"/>
+      <geom name="robot29/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot30">
+      <joint name="robot30/x" type="slide" axis="1 0 0"/>
+      <joint name="robot30/y" type="slide" axis="0 1 0"/>
+      <geom name="robot30/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot31">
+      <joint name="robot31/x" type="slide" axis="1 0 0"/>
+      <joint name="robot31/y" type="slide" axis="0 1 0"/>
+      <geom name="robot31/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot32">
+      <joint name="robot32/x" type="slide" axis="1 0 0"/>
+      <joint name="robot32/y" type="slide" axis="0 1 0"/>
+      <geom name="robot32/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot33">
+      <joint name="robot33/x" type="slide" axis="1 0 0"/>
+      <joint name="robot33/y" type="slide" axis="0 1 0"/>
+      <geom name="robot33/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot34">
+      <joint name="robot34/x" type="slide" axis="1 0 0"/>
+      <joint name="robot34/y" type="slide" axis="0 1 0"/>
+      <geom name="robot34/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot35">
+      <joint name="robot35/x" type="slide" axis="1 0 0"/>
+      <joint name="robot35/y" type="slide" axis="0 1 0"/>
+      <geom name="robot35/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot36">
+      <joint name="robot36/x" type="slide" axis="1 0 0"/>
+      <joint name="robot36/y" type="slide" axis="0 1 0"/>
+      <geom name="robot36/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot37">
+      <joint name="robot37/x" type="slide" axis="1 0 0"/>
+      <joint name="robot37/y" type="slide" axis="0 1 0"/>
+      <geom name="robot37/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot38">
+      <joint name="robot38/x" type="slide" axis="1 0 0"/>
+      <joint name="robot38/y" type="slide" axis="0 1 0"/>
+      <geom name="robot38/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot39">
+      <joint name="robot39/x" type="slide" axis="1 0 0"/>
+      <joint name="robot39/y" type="slide" axis="0 1 0"/>
+      <geom name="robot39/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot40">
+      <joint name="robot40/x" type="slide" axis="1 0 0"/>
+      <joint name="robot40/y" type="slide" axis="0 1 0"/>
+      <geom name="robot40/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot41">
+      <joint name="robot41/x" type="slide" axis="1 0 0"/>
+      <joint name="robot41/y" type="slide" axis="0 1 0"/>
+      <geom name="robot41/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot42">
+      <joint name="robot42/x" type="slide" axis="1 0 0"/>
+      <joint name="robot42/y" type="slide" axis="0 1 0"/>
+      <geom name="robot42/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot43">
+      <joint name="robot43/x" type="slide" axis="1 0 0"/>
+      <joint name="robot43/y" type="slide" axis="0 1 0"/>
+      <geom name="robot43/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot44">
+      <joint name="robot44/x" type="slide" axis="1 0 0"/>
+      <joint name="robot44/y" type="slide" axis="0 1 0"/>
+      <geom name="robot44/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot45">
+      <joint name="robot45/x" type="slide" axis="1 0 0"/>
+      <joint name="robot45/y" type="slide" axis="0 1 0"/>
+      <geom name="robot45/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot46">
+      <joint name="robot46/x" type="slide" axis="1 0 0"/>
+      <joint name="robot46/y" type="slide" axis="0 1 0"/>
+      <geom name="robot46/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot47">
+      <joint name="robot47/x" type="slide" axis="1 0 0"/>
+      <joint name="robot47/y" type="slide" axis="0 1 0"/>
+      <geom name="robot47/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot48">
+      <joint name="robot48/x" type="slide" axis="1 0 0"/>
+      <joint name="robot48/y" type="slide" axis="0 1 0"/>
+      <geom name="robot48/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot49">
+      <joint name="robot49/x" type="slide" axis="1 0 0"/>
+      <joint name="robot49/y" type="slide" axis="0 1 0"/>
+      <geom name="robot49/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot50">
+      <joint name="robot50/x" type="slide" axis="1 0 0"/>
+      <joint name="robot50/y" type="slide" axis="0 1 0"/>
+      <geom name="robot50/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot51">
+      <joint name="robot51/x" type="slide" axis="1 0 0"/>
+      <joint name="robot51/y" type="slide" axis="0 1 0"/>
+      <geom name="robot51/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot52">
+      <joint name="robot52/x" type="slide" axis="1 0 0"/>
+      <joint name="robot52/y" type="slide" axis="0 1 0"/>
+      <geom name="robot52/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot53">
+      <joint name="robot53/x" type="slide" axis="1 0 0"/>
+      <joint name="robot53/y" type="slide" axis="0 1 0"/>
+      <geom name="robot53/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot54">
+      <joint name="robot54/x" type="slide" axis="1 0 0"/>
+      <joint name="robot54/y" type="slide" axis="0 1 0"/>
+      <geom name="robot54/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot55">
+      <joint name="robot55/x" type="slide" axis="1 0 0"/>
+      <joint name="robot55/y" type="slide" axis="0 1 0"/>
+      <geom name="robot55/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot56">
+      <joint name="robot56/x" type="slide" axis="1 0 0"/>
+      <joint name="robot56/y" type="slide" axis="0 1 0"/>
+      <geom name="robot56/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot57">
+      <joint name="robot57/x" type="slide" axis="1 0 0"/>
+      <joint name="robot57/y" type="slide" axis="0 1 0"/>
+      <geom name="robot57/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot58">
+      <joint name="robot58/x" type="slide" axis="1 0 0"/>
+      <joint name="robot58/y" type="slide" axis="0 1 0"/>
+      <geom name="robot58/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot59">
+      <joint name="robot59/x" type="slide" axis="1 0 0"/>
+      <joint name="robot59/y" type="slide" axis="0 1 0"/>
+      <geom name="robot59/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot60">
+      <joint name="robot60/x" type="slide" axis="1 0 0"/>
+      <joint name="robot60/y" type="slide" axis="0 1 0"/>
+      <geom name="robot60/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot61">
+      <joint name="robot61/x" type="slide" axis="1 0 0"/>
+      <joint name="robot61/y" type="slide" axis="0 1 0"/>
+      <geom name="robot61/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot62">
+      <joint name="robot62/x" type="slide" axis="1 0 0"/>
+      <joint name="robot62/y" type="slide" axis="0 1 0"/>
+      <geom name="robot62/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot63">
+      <joint name="robot63/x" type="slide" axis="1 0 0"/>
+      <joint name="robot63/y" type="slide" axis="0 1 0"/>
+      <geom name="robot63/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot64">
+      <joint name="robot64/x" type="slide" axis="1 0 0"/>
+      <joint name="robot64/y" type="slide" axis="0 1 0"/>
+      <geom name="robot64/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot65">
+      <joint name="robot65/x" type="slide" axis="1 0 0"/>
+      <joint name="robot65/y" type="slide" axis="0 1 0"/>
+      <geom name="robot65/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot66">
+      <joint name="robot66/x" type="slide" axis="1 0 0"/>
+      <joint name="robot66/y" type="slide" axis="0 1 0"/>
+      <geom name="robot66/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot67">
+      <joint name="robot67/x" type="slide" axis="1 0 0"/>
+      <joint name="robot67/y" type="slide" axis="0 1 0"/>
+      <geom name="robot67/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot68">
+      <joint name="robot68/x" type="slide" axis="1 0 0"/>
+      <joint name="robot68/y" type="slide" axis="0 1 0"/>
+      <geom name="robot68/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot69">
+      <joint name="robot69/x" type="slide" axis="1 0 0"/>
+      <joint name="robot69/y" type="slide" axis="0 1 0"/>
+      <geom name="robot69/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot70">
+      <joint name="robot70/x" type="slide" axis="1 0 0"/>
+      <joint name="robot70/y" type="slide" axis="0 1 0"/>
+      <geom name="robot70/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot71">
+      <joint name="robot71/x" type="slide" axis="1 0 0"/>
+      <joint name="robot71/y" type="slide" axis="0 1 0"/>
+      <geom name="robot71/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot72">
+      <joint name="robot72/x" type="slide" axis="1 0 0"/>
+      <joint name="robot72/y" type="slide" axis="0 1 0"/>
+      <geom name="robot72/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot73">
+      <joint name="robot73/x" type="slide" axis="1 0 0"/>
+      <joint name="robot73/y" type="slide" axis="0 1 0"/>
+      <geom name="robot73/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot74">
+      <joint name="robot74/x" type="slide" axis="1 0 0"/>
+      <joint name="robot74/y" type="slide" axis="0 1 0"/>
+      <geom name="robot74/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot75">
+      <joint name="robot75/x" type="slide" axis="1 0 0"/>
+      <joint name="robot75/y" type="slide" axis="0 1 0"/>
+      <geom name="robot75/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot76">
+      <joint name="robot76/x" type="slide" axis="1 0 0"/>
+      <joint name="robot76/y" type="slide" axis="0 1 0"/>
+      <geom name="robot76/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot77">
+      <joint name="robot77/x" type="slide" axis="1 0 0"/>
+      <joint name="robot77/y" type="slide" axis="0 1 0"/>
+      <geom name="robot77/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot78">
+      <joint name="robot78/x" type="slide" axis="1 0 0"/>
+      <joint name="robot78/y" type="slide" axis="0 1 0"/>
+      <geom name="robot78/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot79">
+      <joint name="robot79/x" type="slide" axis="1 0 0"/>
+      <joint name="robot79/y" type="slide" axis="0 1 0"/>
+      <geom name="robot79/body" size="0.2" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    </body>
+    <body name="robot80">
+      <joint name="robot80/x" type="slide" axis="1 0 0"/>
+      <joint name="robot80/y" type="slide" axis="0 1 0"/>
+      <geom name="robot80/body" size="0.2" condim="1" rgba="0.2 0.35 0.85 1" mass="1"/>
+    </body>
+    <body name="robot81">
+      <joint name="robot81/x" type="slide" axis="1 0 0"/>
+      <joint name="robot81/y" type="slide" axis="0 1 0"/>
+      <geom name="robot81/body" size="0.2" condim="1" rgba="0.2 0.35 0.85 1" mass="1"/>
+    </body>
+    <body name="robot82">
+      <joint name="robot82/x" type="slide" axis="1 0 0"/>
+      <joint name="robot82/y" type="slide" axis="0 1 0"/>
+      <geom name="robot82/body" size="0.2" condim="1" rgba="0.2 0.35 0.85 1" mass="1"/>
+    </body>
+    <body name="robot83">
+      <joint name="robot83/x" type="slide" axis="1 0 0"/>
+      <joint name="robot83/y" type="slide" axis="0 1 0"/>
+      <geom name="robot83/body" size="0.2" condim="1" rgba="0.2 0.35 0.85 1" mass="1"/>
+    </body>
+    <body name="robot84">
+      <joint name="robot84/x" type="slide" axis="1 0 0"/>
+      <joint name="robot84/y" type="slide" axis="0 1 0"/>
+      <geom name="robot84/body" size="0.2" condim="1" rgba="0.2 0.35 0.85 1" mass="1"/>
+    </body>
+    <body name="robot85">
+      <joint name="robot85/x" type="slide" axis="1 0 0"/>
+      <joint name="robot85/y" type="slide" axis="0 1 0"/>
+      <geom name="robot85/body" size="0.2" condim="1" rgba="0.2 0.35 0.85 1" mass="1"/>
+    </body>
+    <body name="robot86">
+      <joint name="robot86/x" type="slide" axis="1 0 0"/>
+      <joint name="robot86/y" type="slide" axis="0 1 0"/>
+      <geom name="robot86/body" size="0.2" condim="1" rgba="0.2 0.35 0.85 1" mass="1"/>
+    </body>
+    <body name="robot87">
+      <joint name="robot87/x" type="slide" axis="1 0 0"/>
+      <joint name="robot87/y" type="slide" axis="0 1 0"/>
+      <geom name="robot87/body" size="0.2" condim="1" rgba="0.2 0.35 0.85 1" mass="1"/>
+    </body>
+    <body name="robot88">
+      <joint name="robot88/x" type="slide" axis="1 0 0"/>
+      <joint name="robot88/y" type="slide" axis="0 1 0"/>
+      <geom name="robot88/body" size="0.2" condim="1" rgba="0.2 0.35 0.85 1" mass="1"/>
+    </body>
+    <body name="robot89">
+      <joint name="robot89/x" type="slide" axis="1 0 0"/>
+      <joint name="robot89/y" type="slide" axis="0 1 0"/>
+      <geom name="robot89/body" size="0.2" condim="1" rgba="0.2 0.35 0.85 1" mass="1"/>
+    </body>
+    <body name="robot90">
+      <joint name="robot90/x" type="slide" axis="1 0 0"/>
+      <joint name="robot90/y" type="slide" axis="0 1 0"/>
+      <geom name="robot90/body" size="0.2" condim="1" rgba="0.2 0.35 0.85 1" mass="1"/>
+    </body>
+    <body name="robot91">
+      <joint name="robot91/x" type="slide" axis="1 0 0"/>
+      <joint name="robot91/y" type="slide" axis="0 1 0"/>
+      <geom name="robot91/body" size="0.2" condim="1" rgba="0.2 0.35 0.85 1" mass="1"/>
+    </body>
+    <body name="robot92">
+      <joint name="robot92/x" type="slide" axis="1 0 0"/>
+      <joint name="robot92/y" type="slide" axis="0 1 0"/>
+      <geom name="robot92/body" size="0.2" condim="1" rgba="0.2 0.35 0.85 1" mass="1"/>
+    </body>
+    <body name="robot93">
+      <joint name="robot93/x" type="slide" axis="1 0 0"/>
+      <joint name="robot93/y" type="slide" axis="0 1 0"/>
+      <geom name="robot93/body" size="0.2" condim="1" rgba="0.2 0.35 0.85 1" mass="1"/>
+    </body>
+    <body name="robot94">
+      <joint name="robot94/x" type="slide" axis="1 0 0"/>
+      <joint name="robot94/y" type="slide" axis="0 1 0"/>
+      <geom name="robot94/body" size="0.2" condim="1" rgba="0.2 0.35 0.85 1" mass="1"/>
+    </body>
+    <body name="robot95">
+      <joint name="robot95/x" type="slide" axis="1 0 0"/>
+      <joint name="robot95/y" type="slide" axis="0 1 0"/>
+      <geom name="robot95/body" size="0.2" condim="1" rgba="0.2 0.35 0.85 1" mass="1"/>
+    </body>
+    <body name="robot96">
+      <joint name="robot96/x" type="slide" axis="1 0 0"/>
+      <joint name="robot96/y" type="slide" axis="0 1 0"/>
+      <geom name="robot96/body" size="0.2" condim="1" rgba="0.2 0.35 0.85 1" mass="1"/>
+    </body>
+    <body name="robot97">
+      <joint name="robot97/x" type="slide" axis="1 0 0"/>
+      <joint name="robot97/y" type="slide" axis="0 1 0"/>
+      <geom name="robot97/body" size="0.2" condim="1" rgba="0.2 0.35 0.85 1" mass="1"/>
+    </body>
+    <body name="robot98">
+      <joint name="robot98/x" type="slide" axis="1 0 0"/>
+      <joint name="robot98/y" type="slide" axis="0 1 0"/>
+      <geom name="robot98/body" size="0.2" condim="1" rgba="0.2 0.35 0.85 1" mass="1"/>
+    </body>
+    <body name="robot99">
+      <joint name="robot99/x" type="slide" axis="1 0 0"/>
+      <joint name="robot99/y" type="slide" axis="0 1 0"/>
+      <geom name="robot99/body" size="0.2" condim="1" rgba="0.2 0.35 0.85 1" mass="1"/>
+    </body>
+  </worldbody>
+
+  <actuator>
+    <general name="robot0/ux" joint="robot0/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot0/uy" joint="robot0/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot1/ux" joint="robot1/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot1/uy" joint="robot1/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot2/ux" joint="robot2/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot2/uy" joint="robot2/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot3/ux" joint="robot3/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot3/uy" joint="robot3/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot4/ux" joint="robot4/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot4/uy" joint="robot4/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot5/ux" joint="robot5/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot5/uy" joint="robot5/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot6/ux" joint="robot6/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot6/uy" joint="robot6/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot7/ux" joint="robot7/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot7/uy" joint="robot7/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot8/ux" joint="robot8/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot8/uy" joint="robot8/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot9/ux" joint="robot9/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot9/uy" joint="robot9/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot10/ux" joint="robot10/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot10/uy" joint="robot10/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot11/ux" joint="robot11/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot11/uy" joint="robot11/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot12/ux" joint="robot12/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot12/uy" joint="robot12/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot13/ux" joint="robot13/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot13/uy" joint="robot13/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot14/ux" joint="robot14/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot14/uy" joint="robot14/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot15/ux" joint="robot15/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot15/uy" joint="robot15/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot16/ux" joint="robot16/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot16/uy" joint="robot16/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot17/ux" joint="robot17/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot17/uy" joint="robot17/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot18/ux" joint="robot18/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot18/uy" joint="robot18/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot19/ux" joint="robot19/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot19/uy" joint="robot19/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot20/ux" joint="robot20/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot20/uy" joint="robot20/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot21/ux" joint="robot21/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot21/uy" joint="robot21/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot22/ux" joint="robot22/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot22/uy" joint="robot22/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot23/ux" joint="robot23/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot23/uy" joint="robot23/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot24/ux" joint="robot24/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot24/uy" joint="robot24/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot25/ux" joint="robot25/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot25/uy" joint="robot25/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot26/ux" joint="robot26/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot26/uy" joint="robot26/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot27/ux" joint="robot27/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot27/uy" joint="robot27/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot28/ux" joint="robot28/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot28/uy" joint="robot28/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot29/ux" joint="robot29/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot29/uy" joint="robot29/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot30/ux" joint="robot30/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot30/uy" joint="robot30/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot31/ux" joint="robot31/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot31/uy" joint="robot31/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot32/ux" joint="robot32/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot32/uy" joint="robot32/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot33/ux" joint="robot33/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot33/uy" joint="robot33/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot34/ux" joint="robot34/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot34/uy" joint="robot34/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot35/ux" joint="robot35/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot35/uy" joint="robot35/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot36/ux" joint="robot36/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot36/uy" joint="robot36/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot37/ux" joint="robot37/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot37/uy" joint="robot37/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot38/ux" joint="robot38/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot38/uy" joint="robot38/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot39/ux" joint="robot39/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot39/uy" joint="robot39/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot40/ux" joint="robot40/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot40/uy" joint="robot40/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot41/ux" joint="robot41/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot41/uy" joint="robot41/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot42/ux" joint="robot42/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot42/uy" joint="robot42/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot43/ux" joint="robot43/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot43/uy" joint="robot43/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot44/ux" joint="robot44/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot44/uy" joint="robot44/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot45/ux" joint="robot45/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot45/uy" joint="robot45/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot46/ux" joint="robot46/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot46/uy" joint="robot46/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot47/ux" joint="robot47/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot47/uy" joint="robot47/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot48/ux" joint="robot48/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot48/uy" joint="robot48/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot49/ux" joint="robot49/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot49/uy" joint="robot49/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot50/ux" joint="robot50/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot50/uy" joint="robot50/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot51/ux" joint="robot51/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot51/uy" joint="robot51/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot52/ux" joint="robot52/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot52/uy" joint="robot52/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot53/ux" joint="robot53/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot53/uy" joint="robot53/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot54/ux" joint="robot54/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot54/uy" joint="robot54/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot55/ux" joint="robot55/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot55/uy" joint="robot55/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot56/ux" joint="robot56/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot56/uy" joint="robot56/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot57/ux" joint="robot57/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot57/uy" joint="robot57/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot58/ux" joint="robot58/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot58/uy" joint="robot58/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot59/ux" joint="robot59/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot59/uy" joint="robot59/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot60/ux" joint="robot60/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot60/uy" joint="robot60/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot61/ux" joint="robot61/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot61/uy" joint="robot61/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot62/ux" joint="robot62/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot62/uy" joint="robot62/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot63/ux" joint="robot63/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot63/uy" joint="robot63/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot64/ux" joint="robot64/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot64/uy" joint="robot64/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot65/ux" joint="robot65/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot65/uy" joint="robot65/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot66/ux" joint="robot66/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot66/uy" joint="robot66/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot67/ux" joint="robot67/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot67/uy" joint="robot67/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot68/ux" joint="robot68/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot68/uy" joint="robot68/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot69/ux" joint="robot69/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot69/uy" joint="robot69/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot70/ux" joint="robot70/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot70/uy" joint="robot70/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot71/ux" joint="robot71/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot71/uy" joint="robot71/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot72/ux" joint="robot72/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot72/uy" joint="robot72/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot73/ux" joint="robot73/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot73/uy" joint="robot73/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot74/ux" joint="robot74/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot74/uy" joint="robot74/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot75/ux" joint="robot75/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot75/uy" joint="robot75/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot76/ux" joint="robot76/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot76/uy" joint="robot76/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot77/ux" joint="robot77/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot77/uy" joint="robot77/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot78/ux" joint="robot78/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot78/uy" joint="robot78/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot79/ux" joint="robot79/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot79/uy" joint="robot79/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot80/ux" joint="robot80/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot80/uy" joint="robot80/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot81/ux" joint="robot81/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot81/uy" joint="robot81/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot82/ux" joint="robot82/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot82/uy" joint="robot82/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot83/ux" joint="robot83/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot83/uy" joint="robot83/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot84/ux" joint="robot84/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot84/uy" joint="robot84/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot85/ux" joint="robot85/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot85/uy" joint="robot85/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot86/ux" joint="robot86/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot86/uy" joint="robot86/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot87/ux" joint="robot87/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot87/uy" joint="robot87/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot88/ux" joint="robot88/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot88/uy" joint="robot88/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot89/ux" joint="robot89/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot89/uy" joint="robot89/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot90/ux" joint="robot90/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot90/uy" joint="robot90/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot91/ux" joint="robot91/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot91/uy" joint="robot91/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot92/ux" joint="robot92/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot92/uy" joint="robot92/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot93/ux" joint="robot93/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot93/uy" joint="robot93/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot94/ux" joint="robot94/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot94/uy" joint="robot94/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot95/ux" joint="robot95/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot95/uy" joint="robot95/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot96/ux" joint="robot96/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot96/uy" joint="robot96/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot97/ux" joint="robot97/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot97/uy" joint="robot97/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot98/ux" joint="robot98/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot98/uy" joint="robot98/y" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot99/ux" joint="robot99/x" ctrlrange="-30 30" ctrllimited="true"/>
+    <general name="robot99/uy" joint="robot99/y" ctrlrange="-30 30" ctrllimited="true"/>
+  </actuator>
+
+  <keyframe>
+    <key name="start" qpos="4.93062 -4.44597 -16.525 -11.5372 11.2777 13.5572 3.83889 8.4259 1.5705 14.182 11.3707 -11.9233 12.8666 -11.0596 8.2676 -7.08164 13.0744 3.16091 -7.21037 -0.164758 -16.9805 -8.52007 6.14248 6.12131 4.15386 -1.25703 17.8996 15.4634 6.78408 -1.1102 -13.1365 8.20167 0.912756 -3.31323 -0.509927 12.9057 15.6256 -1.98173 2.57507 -2.98766 3.3948 -2.53849 -3.90172 12.9277 -9.82233 5.44924 -14.9754 11.314 10.3355 -5.29766 13.5534 -10.3601 -5.89979 -7.79217 -1.78778 10.2971 -9.69688 -10.5434 -3.43613 -6.44163 -14.7329 4.24931 -7.24694 6.81586 -10.8174 14.3792 -4.85603 -9.04613 4.64789 13.9603 -2.14642 14.7285 -0.00375071 -0.0935985 4.32768 15.8627 16.162 0.881264 9.27824 1.92784 1.05524 10.002 -3.07239 8.56554 7.60114 14.0977 -13.8624 8.41242 15.3873 15.1019 -17.4706 12.1819 17.323 14.8019 -12.6445 15.2336 14.0377 11.0265 -0.720435 -5.49356 -8.41931 3.09016 -2.0609 14.0685 -16.5416 8.49617 4.11744 -11.2058 7.89191 -11.5522 15.4478 -10.1497 12.2874 -10.1327 -5.60484 0.0483645 16.7782 3.74249 -8.68087 -5.23308 13.9723 -5.67566 -13.516 -3.92674 3.10043 3.51453 11.1496 3.69333 11.4524 5.54218 16.5268 -1.65668 1.89401 4.62988 12.5385 -7.92674 -3.36563 13.4789 -16.4496 11.0358 -3.04617 11.2345 -17.6416 -1.77871 -15.1693 6.27321 -8.14143 7.67426 15.9769 -8.44912 -4.29226 0.0336737 -0.401416 15.3409 9.92488 -3.35199 -8.28588 12.1674 13.7271 2.29978 1.03061 -24.186 6.38118 -28.9679 3.13847 -26.0642 -5.19344 -21.9024 -2.19485 -26.0413 7.09884 -27.6084 0.194779 -29.7118 -5.38611 -19.399 4.62796 -23.318 -4.44075 -23.307 -7.80566 -21.4441 3.46801 -22.2475 1.78142 -29.1154 -1.69301 -18.0957 6.77993 -28.1759 1.43937 -21.6454 -5.81531 -26.2489 3.45469 -19.1867 -2.53212 -27.1327 5.14867 -22.9802" qvel="-1.9338 -2.75092 1.69296 2.75289 1.42239 -1.04943 0.605777 0.5073 3.49253 -0.898606 -2.68174 3.01546 3.15783 -3.61388 -2.41421 1.09027 2.31076 0.85354 -2.46729 -3.05887 0.0477811 2.52408 -2.26346 -3.39894 0.40836 -2.46546 -3.46061 2.18612 2.56981 -0.813316 -1.64739 -1.78303 -1.11223 0.615261 0.222561 -1.15721 1.09937 1.40614 0.466232 -0.901641 0.991222 0.735222 -1.27741 -1.57439 0.365991 0.898734 0.886388 -0.937296 0.526191 3.88616 -0.575804 2.74412 -3.34941 3.00183 3.53365 -1.90509 -3.90319 -0.135933 -2.5383 3.77305 3.18159 3.68532 0.830957 0.121283 2.66174 1.21879 -2.01154 3.47429 -0.482404 2.18845 0.00750366 -2.53315 -1.63259 0.595286 -2.85598 -3.8901 -0.52887 2.09758 0.913258 -1.40683 1.73793 -0.123883 3.99601 2.20825 2.64505 -1.92361 -2.78164 -2.40557 -0.54188 0.097193 -2.44313 2.23956 2.94745 -1.47196 0.0645136 0.754997 1.77903 -2.82022 -1.75303 1.84565 0.545539 3.19957 -0.417133 -0.747097 -1.54794 -2.14902 1.20613 -1.88251 2.8982 -1.83481 1.38688 0.545473 1.02767 3.16333 -2.64009 -2.80148 -3.02478 -3.38849 0.273848 -2.67415 2.45734 -3.81912 -1.00314 -0.214368 -2.26777 -1.15275 -2.21767 -1.74538 3.41497 -0.662597 -0.91308 0.889396 1.31313 1.28221 -3.32193 0.655221 1.88739 2.36455 0.708274 -2.95542 -3.33008 -1.41557 3.42047 -0.21906 3.16379 -0.3226 2.04094 -0.118983 1.66962 -1.46257 3.11892 -1.87434 -3.95059 1.76933 1.41284 1.25521 1.49932 0.690114 -3.07777 1.35363 -3.94721 -2.53726 -0.632973 -0.973045 -3.04828 -0.584339 0.988938 -0.980293 1.668 -2.15262 -2.8494 1.9912 1.34983 -0.565034 -2.90586 1.30947 1.99965 -2.68846 1.51441 -1.1549 3.32095 2.01232 -1.81015 3.50421 -3.79814 -2.52141 -2.06478 1.85664 0.209344 -0.284997 -2.21973 2.05174 -3.06315 -2.02127 2.45088 -0.39162 3.01454 0.813313 2.31636 -2.50077"/>
+  </keyframe>
+</mujoco>

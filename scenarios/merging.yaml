@@ -1,0 +1,36 @@
+# Paper §4.3 (Figure 3): group A (80 robots, red) forms a circle of radius 10 m moving at
+# (5, -0.1) m/s, group B (20 robots, blue) a circle of radius 5 m moving at (5, 0.13) m/s. B starts
+# 20 m below A, so the relative velocity (0, 0.23) m/s closes the 5 m gap between the circles at
+# t = 5 / 0.23 = 21.74 s, when the regions touch and both switch to one circle of radius 5 sqrt(5) m
+# (equal area, so equal density) moving at (5, 0) m/s. The merged circle starts at the area-weighted
+# centre of the two (4/5 of the way towards A's centre) and the switch is blended over 6 s (a 4 s
+# blend asked B to cross at 4.5 m/s, where the paper's f_i ~ v_y^3 outgrew the actuators). The
+# fixed detection range is used: with the adaptive one 1-2 robot pairs stayed jammed in contact.
+description: "Lan et al. 2018, §4.3: two moving formations merge into one of equal density"
+seed: 0
+robots: {count: 100, radius: 0.2, mass: 1.0, force_limit: 30.0}
+groups:
+  - name: A
+    count: 80
+    color: [0.85, 0.25, 0.2]
+    initial: {center: [0.0, 2.0], size: [36.0, 28.0], speed_max: 4.0, min_separation: 0.6}
+    reference: {position: [0.0, 0.0], velocity: [5.0, -0.1]}
+    regions: [{start: 0.0, shape: circle, radius: 10.0}]
+  - name: B
+    count: 20
+    color: [0.2, 0.35, 0.85]
+    initial: {center: [0.0, -24.0], size: [16.0, 12.0], speed_max: 4.0, min_separation: 0.6}
+    reference: {position: [0.0, -20.0], velocity: [5.0, 0.13]}
+    regions: [{start: 0.0, shape: circle, radius: 5.0}]
+events:
+  - merge: {groups: [A, B], trigger: touch, radius: 0.0, velocity: [5.0, 0.0], blend: 6.0}
+simulation: {timestep: 0.002, control_period: 0.01, duration: 33.0}
+figure_times: [0.0, 10.0, 21.7, 32.0]  # the paper's Figure 3 (a)-(d)
+expect:
+  - inside_fraction >= 0.95 at t=20
+  - merge_time >= 20.7 at end
+  - merge_time <= 22.7 at end
+  - inside_fraction >= 0.95 at t=31.8          # 10 s after the merge starts (21.74 s)
+  - density_change >= -0.1 after t=31.8
+  - density_change <= 0.1 after t=31.8
+  - robot_robot_contacts == 0 after t=30       # the blend ends at 27.7 s
