@@ -1,0 +1,2 @@
+robots: {count: 3
+  radius: [1, 2
