@@ -3,8 +3,10 @@
 # 20 m below A, so the relative velocity (0, 0.23) m/s closes the 5 m gap between the circles at
 # t = 5 / 0.23 = 21.74 s, when the regions touch and both switch to one circle of radius 5 sqrt(5) m
 # (equal area, so equal density) moving at (5, 0) m/s. The merged circle starts at the area-weighted
-# centre of the two (4/5 of the way towards A's centre) and the switch is blended over 6 s (a 4 s
-# blend asked B to cross at 4.5 m/s, where the paper's f_i ~ v_y^3 outgrew the actuators). The
+# centre of the two (4/5 of the way towards A's centre) and the switch is blended over 10 s: B's
+# reference crosses 12 m, and shorter blends (4 s: 4.5 m/s, 6 s: 3 m/s peak across the motion)
+# drove B's robots to speeds where the paper's f_i ~ v_y^3 outgrew the actuators (3 of 10 seeds
+# diverged with 6 s). B starts at up to 3 m/s per axis (4 m/s: seed 9 diverged within 1.3 s). The
 # fixed detection range is used: with the adaptive one 1-2 robot pairs stayed jammed in contact.
 description: "Lan et al. 2018, §4.3: two moving formations merge into one of equal density"
 seed: 0
@@ -19,11 +21,16 @@ groups:
   - name: B
     count: 20
     color: [0.2, 0.35, 0.85]
-    initial: {center: [0.0, -24.0], size: [16.0, 12.0], speed_max: 4.0, min_separation: 0.6}
+    initial: {center: [0.0, -24.0], size: [16.0, 12.0], speed_max: 3.0, min_separation: 0.6}
     reference: {position: [0.0, -20.0], velocity: [5.0, 0.13]}
     regions: [{start: 0.0, shape: circle, radius: 5.0}]
+controller:
+  # Group B's robots start up to 10 m below their small circle; pulled up at the core's 2 m/s on
+  # top of v_r, one of them (seed 9) overshot to v = (7, 4.4) m/s, where the paper's f_i outgrew the
+  # feedback. 1.5 m/s keeps every seed 0-9 clear of that.
+  shape_speed_max: 1.5
 events:
-  - merge: {groups: [A, B], trigger: touch, radius: 0.0, velocity: [5.0, 0.0], blend: 6.0}
+  - merge: {groups: [A, B], trigger: touch, radius: 0.0, velocity: [5.0, 0.0], blend: 10.0}
 simulation: {timestep: 0.002, control_period: 0.01, duration: 33.0}
 figure_times: [0.0, 10.0, 21.7, 32.0]  # the paper's Figure 3 (a)-(d)
 expect:
@@ -33,4 +40,4 @@ expect:
   - inside_fraction >= 0.95 at t=31.8          # 10 s after the merge starts (21.74 s)
   - density_change >= -0.1 after t=31.8
   - density_change <= 0.1 after t=31.8
-  - robot_robot_contacts == 0 after t=30       # the blend ends at 27.7 s
+  - robot_robot_contacts == 0 after t=31.8     # the blend ends at 31.74 s
