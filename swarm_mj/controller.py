@@ -99,9 +99,10 @@ class ControllerParams:
             the region's boundary (a virtual neighbour at twice its distance to the boundary, sensed
             within d_i like a robot). Robots then keep about half a spacing inside the boundary, as
             the centre of an equal-area cell does, instead of lining the rim.
-        apf_accel_max: In ``"adaptive"`` mode, bound on |k_q grad Psi_i| (robots, images and
-            obstacles together), m/s^2: with c_i growing like d_i^3 the near field would otherwise
-            saturate the actuators and hand the robot to the paper's runaway f_i.
+        apf_accel_max: Bound on |k_q grad Psi_i|, m/s^2: in ``"adaptive"`` mode on the robots',
+            images' and obstacles' push together (with c_i growing like d_i^3 the near field would
+            otherwise saturate the actuators and hand the robot to the paper's runaway f_i); in
+            ``"fixed"`` mode on the obstacles' push alone.
         obstacle_range: Robots that fail inert stay bodies; survivors' APF repels them within this
             distance, m (they are not neighbours: they neither send velocities nor count for density).
         shape_mode: ``"velocity"`` or ``"force"`` (eq. 20 as written); see the module docstring.
@@ -464,7 +465,9 @@ def step(
         q = obs.positions[obs.obstacle]  # (N_o, 2)
         diff = p[:, None, :] - q[None, :, :]
         oi, oj = np.nonzero(np.einsum("ijk,ijk->ij", diff, diff) <= params.obstacle_range**2)
-        apf = apf + apf_directed(params, p, oi, oj, q)
+        # Bounded in both range modes: an unbounded push from a body met at close range saturated
+        # the actuators and let the paper's f_i run away (fixed range, inert failures).
+        apf = apf + _bounded(apf_directed(params, p, oi, oj, q), params.apf_accel_max)
 
     if params.range_mode == "adaptive":
         apf = _bounded(apf, params.apf_accel_max)
