@@ -209,7 +209,8 @@ def test_inert_bodies_are_repelled_as_obstacles_but_are_not_neighbours():
                           obstacle=np.array([False, True]))
     out, _ = ctl.step(params, centres, ctl.initial_state(params, 2), obs, 0.01)
     assert out.degree[0] == 0  # no consensus with the dead body's velocity
-    np.testing.assert_allclose(out.u[0], [-2 * params.k_q * params.apf_c / 0.5**3, 0.0])
+    # eq. (9)-(12) away from the body (2 k_q c / r^3 = 128 m/s^2 at 0.5 m), bounded by apf_accel_max
+    np.testing.assert_allclose(out.u[0], [-min(2 * params.k_q * params.apf_c / 0.5**3, params.apf_accel_max), 0.0])  # noqa: E501
 
 
 def test_largest_empty_circle_and_expected_spacing():
