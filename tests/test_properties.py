@@ -35,8 +35,10 @@ def test_potential_gradient_is_the_gradient_of_the_potential(shape, scale, point
     ])
     analytic = regions.potential_gradient(shape, rel, scale)[0]
     # G = max(0, g)^2 / 2 has a kink in its curvature on the boundary: there the central difference
-    # is off by O(|grad g|^2 h), hence the absolute tolerance.
-    assert np.allclose(analytic, numeric, rtol=1e-4, atol=1e-4 * (1.0 + np.abs(analytic).max()))
+    # is off by up to |grad g|^2 h, hence that term in the tolerance.
+    _, grad_g = regions.objectives(shape, rel, scale)
+    kink = float(np.sum(grad_g**2)) * h
+    assert np.allclose(analytic, numeric, rtol=1e-4, atol=1e-4 * (1.0 + np.abs(analytic).max()) + kink)
 
 
 @settings(max_examples=60, deadline=None)
@@ -45,7 +47,9 @@ def test_gradient_descent_on_the_potential_moves_toward_the_region(shape, point)
     rel = np.array([point])
     grad = regions.potential_gradient(shape, rel)
     if np.linalg.norm(grad) == 0:
-        assert regions.violation(shape, rel)[0] == 0
+        # a zero gradient means inside, or the one critical point outside: the centre of a hole
+        centre_of_hole = shape.has_hole and np.all(rel == 0)
+        assert regions.violation(shape, rel)[0] == 0 or centre_of_hole
         return
     step = rel - 1e-4 * grad / np.linalg.norm(grad)
     assert regions.potential(shape, step)[0] < regions.potential(shape, rel)[0]
