@@ -23,6 +23,7 @@ from numpy.typing import NDArray
 from swarm_mj.arrays import temporary_sibling
 from swarm_mj.config import Scenario
 from swarm_mj.sim import RunResult, run_scenario
+from swarm_mj.walls import inside_walls, wall_bounds
 
 FloatArray = NDArray[np.float64]
 DYNAMICS = ("contact", "ideal")
@@ -54,15 +55,12 @@ def _time_to_form(result: RunResult) -> float:
 
 
 def _wall_crossers(result: RunResult) -> float:
-    """Robots whose body overlapped a wall at some sample (for point robots: passed into it)."""
+    """Robots whose centre was inside a wall at some sample: a point robot that passed into it."""
     walls = result.scenario.walls
     if not walls or len(result.times) == 0:
         return 0.0
-    lo = np.array([[w.center[0] - w.size[0] / 2, w.center[1] - w.size[1] / 2] for w in walls])
-    hi = np.array([[w.center[0] + w.size[0] / 2, w.center[1] + w.size[1] / 2] for w in walls])
-    p = result.positions[:, :, None, :]  # (T, N, 1, 2)
-    gap = np.linalg.norm(p - np.clip(p, lo, hi), axis=3)  # (T, N, W)
-    return float(np.count_nonzero(np.any(gap < result.scenario.robots.radius, axis=(0, 2))))
+    inside = inside_walls(result.positions, *wall_bounds(walls))  # (T, N, W)
+    return float(np.count_nonzero(np.any(inside, axis=(0, 2))))
 
 
 def _check_times(scenario: Scenario) -> list[float]:

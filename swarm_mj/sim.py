@@ -25,6 +25,7 @@ from swarm_mj.initial import sample_initial_state
 from swarm_mj.model import ModelIndex, build_spec, index_model
 from swarm_mj.neighbors import neighbor_pairs
 from swarm_mj.plant import Plant
+from swarm_mj.walls import inside_walls, wall_bounds
 
 FloatArray = NDArray[np.float64]
 Status = Literal["completed", "diverged", "interrupted"]
@@ -63,6 +64,8 @@ class RunResult:
         status: ``completed``, ``diverged`` or ``interrupted``.
         message: Why the run stopped early, or "".
         wall_time: Wall-clock seconds of the step loop.
+        timings: Wall-clock seconds spent in each part of the loop: ``control`` (sensing, events and
+            the control law), ``metrics``, ``plant`` (the unknown forces) and ``physics`` (mj_step).
     """
 
     scenario: Scenario
@@ -82,6 +85,7 @@ class RunResult:
     status: Status = "completed"
     message: str = ""
     wall_time: float = 0.0
+    timings: dict[str, float] = field(default_factory=dict)
 
     @property
     def passed(self) -> bool:
@@ -191,8 +195,7 @@ class Simulation:
         self._samples = 0
         self.control_every = int(round(sim.control_period / sim.timestep))
         walls = scenario.walls
-        self._wall_lo = np.array([[w.center[0] - w.size[0] / 2, w.center[1] - w.size[1] / 2] for w in walls])
-        self._wall_hi = np.array([[w.center[0] + w.size[0] / 2, w.center[1] + w.size[1] / 2] for w in walls])
+        self._wall_lo, self._wall_hi = wall_bounds(walls)  # (W, 2) each
 
     # --- what the robots know ------------------------------------------------------------------
 
@@ -231,11 +234,19 @@ class Simulation:
     # --- metrics -------------------------------------------------------------------------------
 
     def _wall_overlaps(self, p: FloatArray) -> int:
+        """Robots whose centre is inside a wall: what the idealised (point-robot) model violates.
+
+        A body touching a wall is a robot-wall contact, counted by MuJoCo in the contact dynamics.
+        """
         if len(self._wall_lo) == 0:
             return 0
-        nearest = np.clip(p[:, None, :], self._wall_lo[None], self._wall_hi[None])  # (N, W, 2)
-        gap = np.linalg.norm(p[:, None, :] - nearest, axis=2)
-        return int(np.count_nonzero(np.any(gap < self.scenario.robots.radius, axis=1)))
+        return int(np.count_nonzero(np.any(inside_walls(p, self._wall_lo, self._wall_hi), axis=1)))
+
+    def _normal_force(self) -> float:
+        """Total normal force of the current contacts, N (frictionless condim-1 rows: one each)."""
+        ncon = self.data.ncon
+        rows = self.data.contact.efc_address[:ncon]
+        return float(np.sum(self.data.efc_force[rows[rows >= 0]]))
 
     def _contacts(self) -> tuple[int, int]:
         ncon = self.data.ncon
@@ -247,7 +258,7 @@ class Simulation:
 
     def _sample(self, t: float, out: ctl.ControlOutput, shapes: tuple[regions.Shape, ...],
                 refs: FloatArray, v_refs: FloatArray, p: FloatArray, v: FloatArray,
-                contacts: tuple[int, int]) -> dict[str, float]:
+                contacts: tuple[int, int], contact_force: float = 0.0) -> dict[str, float]:
         live = self.active
         pl, vl, gl = p[live], v[live], self.group[live]
         radius = self.scenario.robots.radius
@@ -257,6 +268,7 @@ class Simulation:
         f_err = out.f_hat[live] - self.plant.f(vl)
         robots = self.scenario.robots
         force = robots.mass * out.u[live]  # what the motors are asked for, N
+        applied = np.clip(force, -robots.force_limit, robots.force_limit) / robots.mass  # m/s^2
         inside = np.zeros(len(pl), dtype=bool)
         violation = np.zeros(len(pl))
         rho = np.zeros(len(pl))
@@ -295,6 +307,8 @@ class Simulation:
             "inside_fraction": mean(inside),
             "max_violation": float(np.max(violation)) if len(pl) else float("nan"),
             "min_distance": min_distance,
+            "control_effort": float(np.mean(np.sum(applied**2, axis=1))) if len(applied) else 0.0,
+            "contact_force": float(contact_force),
             "robot_robot_contacts": float(contacts[0]),
             "robot_wall_contacts": float(contacts[1]),
             "wall_penetrations": float(self._wall_overlaps(pl)),
@@ -358,6 +372,9 @@ class Simulation:
         status: Status = "completed"
         message = ""
         contacts = [0, 0]
+        impulse = 0.0  # N s of normal contact force since the last sample
+        clock = wallclock.perf_counter
+        spent = {"control": 0.0, "metrics": 0.0, "plant": 0.0, "physics": 0.0}  # s, per part of the loop
         started = wallclock.perf_counter()
         last_report = started
         # MuJoCo prints warnings to stderr by default; the run reports them in its own message.
@@ -367,6 +384,7 @@ class Simulation:
             for k in range(n_steps + 1):
                 t = k * dt
                 if k % self.control_every == 0:
+                    tick = clock()
                     p, v = self.positions().copy(), self.velocities().copy()
                     message = self._divergence(t, p, v)
                     if message:
@@ -384,8 +402,11 @@ class Simulation:
                         obs = ctl.Observation(p, v, p_refs, v_refs, group_shapes, self.active,
                                               group=self.group, obstacle=obstacle)
                     out, new_state = ctl.step(self.params, self.centres, self.state, obs, control_dt)
+                    tock = clock()
+                    spent["control"] += tock - tick
+                    mean_force = impulse / control_dt if k else 0.0  # N, over the last period
                     sample = self._sample(t, out, group_shapes, p_refs, v_refs, p, v,
-                                          (contacts[0], contacts[1]))
+                                          (contacts[0], contacts[1]), mean_force)
                     self.state = new_state
                     d.ctrl[idx.ctrl] = mass * out.u
                     times.append(t)
@@ -399,23 +420,30 @@ class Simulation:
                     for key, value in sample.items():
                         series[key].append(value)
                     contacts = [0, 0]
+                    impulse = 0.0
                     now = wallclock.perf_counter()
+                    spent["metrics"] += now - tock
                     if progress is not None and now - last_report >= progress_every:
                         progress(t, sc.simulation.duration, sample)
                         last_report = now
                 if k == n_steps:
                     break
+                tick = clock()
                 v_now = d.qvel[idx.dof]
                 accel = self.plant.accel(t, v_now)
                 if not self.active.all():  # failed robots: no drive, no disturbance
                     accel[~self.active] = 0.0
                     accel[self.inert] = -self.damping[self.inert, None] * v_now[self.inert]
                 d.qfrc_applied[idx.dof] = mass * accel
+                tock = clock()
+                spent["plant"] += tock - tick
                 mujoco.mj_step(m, d)
                 if d.ncon:
                     rr, rw = self._contacts()
                     contacts[0] = max(contacts[0], rr)
                     contacts[1] = max(contacts[1], rw)
+                    impulse += self._normal_force() * dt
+                spent["physics"] += clock() - tock
         except KeyboardInterrupt:
             status = "interrupted"
             message = f"interrupted at t={times[-1] if times else 0.0:.3f} s"
@@ -442,6 +470,7 @@ class Simulation:
             status=status,
             message=message,
             wall_time=wall,
+            timings=spent,
         )
         result.checks = [evaluate(parse_expectation(e), result.times, result.metrics) for e in sc.expect]
         return result

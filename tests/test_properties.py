@@ -48,7 +48,7 @@ def test_gradient_descent_on_the_potential_moves_toward_the_region(shape, point)
     grad = regions.potential_gradient(shape, rel)
     if np.linalg.norm(grad) == 0:
         # a zero gradient means inside, or the one critical point outside: the centre of a hole
-        centre_of_hole = shape.has_hole and np.all(rel == 0)
+        centre_of_hole = shape.has_hole and np.all(np.abs(rel) < 1e-6 * shape.a_in)  # or underflow near it
         assert regions.violation(shape, rel)[0] == 0 or centre_of_hole
         return
     step = rel - 1e-4 * grad / np.linalg.norm(grad)
