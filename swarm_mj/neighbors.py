@@ -73,3 +73,44 @@ def neighbor_pairs(p: FloatArray, d: float) -> tuple[IntArray, IntArray]:
     if len(p) <= DENSE_MAX_ROBOTS:
         return pairs_dense(p, d)
     return pairs_grid(p, d)
+
+
+def nearest_distance(points: FloatArray, sites: FloatArray, cell: float) -> FloatArray:
+    """Distance from each point (K, 2) to its nearest site (N, 2), exactly, without a (K, N) array.
+
+    Sites are binned into square cells of side ``cell``; each point looks at the 3 x 3 cells around
+    it. A nearest site found there within ``cell`` is the true nearest (anything outside the block is
+    farther than ``cell``); the few points without one fall back to a dense search.
+    """
+    if len(sites) == 0:
+        return np.full(len(points), np.inf)
+    if len(points) * len(sites) <= 2_000_000:
+        d2 = (np.einsum("kc,kc->k", points, points)[:, None] - 2.0 * points @ sites.T
+              + np.einsum("nc,nc->n", sites, sites)[None, :])
+        return np.sqrt(np.maximum(np.min(d2, axis=1), 0.0))
+    origin = np.minimum(points.min(axis=0), sites.min(axis=0))
+    site_cells = np.floor((sites - origin) / cell).astype(np.int64)
+    point_cells = np.floor((points - origin) / cell).astype(np.int64)
+    rows = int(max(site_cells[:, 1].max(), point_cells[:, 1].max())) + 3
+    site_key = (site_cells[:, 0] + 1) * rows + (site_cells[:, 1] + 1)
+    order = np.argsort(site_key, kind="stable")
+    sorted_key = site_key[order]
+    point_key = (point_cells[:, 0] + 1) * rows + (point_cells[:, 1] + 1)
+    best = np.full(len(points), np.inf)
+    for ox in (-1, 0, 1):
+        for oy in (-1, 0, 1):
+            target = point_key + ox * rows + oy
+            lo = np.searchsorted(sorted_key, target, side="left")
+            count = np.searchsorted(sorted_key, target, side="right") - lo
+            total = int(count.sum())
+            if total == 0:
+                continue
+            which = np.repeat(np.arange(len(points)), count)
+            site = order[np.repeat(lo - np.cumsum(count) + count, count) + np.arange(total)]
+            dist = np.linalg.norm(points[which] - sites[site], axis=1)
+            np.minimum.at(best, which, dist)
+    far = np.flatnonzero(best > cell)
+    for chunk in np.array_split(far, max(1, len(far) * len(sites) // 1_000_000)):
+        if len(chunk):  # dense, in chunks of about a million distances
+            best[chunk] = nearest_distance(points[chunk], sites, cell)
+    return best

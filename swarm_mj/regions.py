@@ -256,9 +256,10 @@ def largest_empty_circle(shape: Shape, rel: FloatArray, step: float) -> float:
     Evaluated on a grid of pitch ``step`` (an underestimate by at most step * sqrt(2)). ``rel`` are
     robot positions relative to p_r, (N, 2); with no robot, the region's largest diameter.
     """
+    from swarm_mj.neighbors import nearest_distance
+
     pts = grid_points(shape, step)  # (K, 2)
     if len(rel) == 0 or len(pts) == 0:
         return float(2.0 * max(shape.a, shape.b))
-    d2 = (np.einsum("kc,kc->k", pts, pts)[:, None] - 2.0 * pts @ rel.T
-          + np.einsum("nc,nc->n", rel, rel)[None, :])  # (K, N)
-    return float(2.0 * np.sqrt(max(0.0, float(np.max(np.min(d2, axis=1))))))
+    # cells of 10 grid pitches (about two robot spacings) hold a few robots each
+    return float(2.0 * np.max(nearest_distance(pts, rel, cell=10.0 * step)))

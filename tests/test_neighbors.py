@@ -23,3 +23,13 @@ def test_pairs_at_exactly_the_range_are_neighbours():
     p = np.array([[0.0, 0.0], [1.5, 0.0], [10.0, 0.0]])
     assert _as_set(*pairs_grid(p, 1.5)) == {(0, 1)}
     assert _as_set(*pairs_dense(p, 1.5)) == {(0, 1)}
+
+
+@pytest.mark.parametrize("k, n, cell", [(3000, 800, 1.0), (40000, 60, 0.5), (50, 5, 0.1)])
+def test_nearest_distance_is_exact(k, n, cell):
+    from swarm_mj.neighbors import nearest_distance
+
+    rng = np.random.default_rng(k)
+    points, sites = rng.uniform(-20, 20, (k, 2)), rng.uniform(-20, 20, (n, 2))
+    dense = np.sqrt(((points[:, None] - sites[None]) ** 2).sum(-1)).min(axis=1)
+    np.testing.assert_allclose(nearest_distance(points, sites, cell), dense, atol=1e-9)
