@@ -480,15 +480,18 @@ def step(
         u += shape
     u += apf
 
-    weights = state.weights[idx]  # (N_a, n, 2)
+    everyone = len(idx) == n
+    weights = state.weights if everyone else state.weights[idx]  # (N_a, n, 2); never written to
     if params.network:
         mu = np.concatenate([e_v, e_vr], axis=1)  # (N_a, 4), eq. (18)
         phi = rbf_features(centres, params.rbf_width, mu)  # (N_a, n)
         f_hat = np.einsum("nk,nkc->nc", phi, weights)
         u -= f_hat
-        # eq. (21): dPhi/dt = gamma [phi e_s^T (d_i + beta) - k_F Phi]
-        drive = phi[:, :, None] * (e_s * (degree + params.beta)[:, None])[:, None, :]
-        new_weights = weights + dt * params.gamma * (drive - params.k_F * weights)
+        # eq. (21), one Euler step: Phi += dt gamma [phi e_s^T (d_i + beta) - k_F Phi], written as
+        # Phi (1 - dt gamma k_F) + phi (x) (dt gamma (d_i + beta) e_s) to make one (N_a, n, 2) temporary
+        drive = (dt * params.gamma) * e_s * (degree + params.beta)[:, None]  # (N_a, 2)
+        new_weights = np.einsum("nk,nc->nkc", phi, drive)
+        new_weights += (1.0 - dt * params.gamma * params.k_F) * weights
     else:
         f_hat = np.zeros_like(v)
         new_weights = weights
@@ -506,8 +509,11 @@ def step(
     out_deg[idx] = degree
     out_ranges = np.zeros(n)
     out_ranges[idx] = ranges
-    all_weights = state.weights.copy()
-    all_weights[idx] = new_weights
+    if everyone:
+        all_weights = new_weights if params.network else state.weights
+    else:
+        all_weights = state.weights.copy()
+        all_weights[idx] = new_weights
     output = ControlOutput(u=out_u, e_s=out_e, f_hat=out_f, degree=out_deg, pairs=out_pairs,
                            ranges=out_ranges)
     return output, ControllerState(weights=all_weights, ranges=new_ranges_all)
