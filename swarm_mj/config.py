@@ -156,6 +156,24 @@ class PlantConfig:
 
 
 @dataclass(frozen=True)
+class ContactConfig:
+    """MuJoCo's contact model for robots and walls; it matters only in the contact dynamics.
+
+    Attributes:
+        friction: Sliding friction coefficient between bodies; 0 keeps contacts frictionless
+            (condim 1, as the paper's robots have no friction model), > 0 uses condim 3.
+        solref: MuJoCo's (timeconst s, dampratio) of the contact spring-damper; a smaller
+            timeconst is a harder contact (it must be at least twice simulation.timestep).
+        solimp: MuJoCo's impedance (dmin, dmax, width m, midpoint, power); dmin and dmax near 1
+            are hard contacts.
+    """
+
+    friction: float = 0.0
+    solref: tuple[float, float] = (0.02, 1.0)
+    solimp: tuple[float, float, float, float, float] = (0.9, 0.95, 0.001, 0.5, 2.0)
+
+
+@dataclass(frozen=True)
 class SimulationConfig:
     """Time stepping and physics options.
 
@@ -285,6 +303,7 @@ class Scenario:
         walls: Static walls.
         controller: Control law gains and design choices.
         plant: Unknown dynamics and disturbance.
+        contact: MuJoCo's contact parameters (friction, solref, solimp).
         simulation: Time stepping and physics.
         groups: Groups of robots, each with its own initial state, reference and regions; when
             given, the top-level ``initial``, ``reference`` and ``regions`` must be left out.
@@ -303,6 +322,7 @@ class Scenario:
     walls: tuple[WallConfig, ...] = ()
     controller: ControllerParams = ControllerParams()
     plant: PlantConfig = PlantConfig()
+    contact: ContactConfig = ContactConfig()
     simulation: SimulationConfig = SimulationConfig()
     groups: tuple[GroupConfig, ...] = ()
     events: tuple[EventConfig, ...] = ()
@@ -494,6 +514,16 @@ def _validate(s: Scenario, conv: _Converter) -> None:
              f"{sim.timestep!r} must not exceed control_period ({sim.control_period!r})")
     _require(abs(ratio - round(ratio)) < 1e-6, conv, ("simulation", "control_period"),
              f"{sim.control_period!r} must be a whole multiple of timestep ({sim.timestep!r})")
+    con = s.contact
+    _require(con.friction >= 0 and math.isfinite(con.friction), conv, ("contact", "friction"),
+             f"{con.friction!r} must be a finite number >= 0")
+    _require(con.solref[0] >= 2 * sim.timestep and con.solref[1] > 0, conv, ("contact", "solref"),
+             f"{list(con.solref)!r} must be [timeconst >= 2 x timestep ({2 * sim.timestep:g} s), "
+             "dampratio > 0]")
+    dmin, dmax, width, mid, power = con.solimp
+    _require(0 < dmin <= dmax < 1 and width > 0 and 0 < mid < 1 and power >= 1, conv,
+             ("contact", "solimp"), f"{list(con.solimp)!r} must be [dmin, dmax, width, midpoint, power] "
+             "with 0 < dmin <= dmax < 1, width > 0, 0 < midpoint < 1, power >= 1")
 
     if s.groups:
         total = sum(g.count for g in s.groups)

@@ -42,6 +42,15 @@ def build_spec(scenario: Scenario) -> mujoco.MjSpec:
     spec.stat.extent = float(max(scenario.initial.size) * 2)
 
     colours = [(*g.color, 1.0) for g in scenario.group_list() for _ in range(g.count)]
+    con = scenario.contact
+    # Frictionless condim-1 contacts unless the scenario asks for friction (contacts take the larger
+    # condim of a pair, so robots and walls get the same settings).
+    contact = {
+        "condim": 3 if con.friction > 0 else 1,
+        "friction": [con.friction if con.friction > 0 else 1.0, 0.005, 0.0001],
+        "solref": list(con.solref),
+        "solimp": list(con.solimp),
+    }
     for i in range(r.count):
         body = spec.worldbody.add_body(name=f"robot{i}")
         body.add_joint(name=f"robot{i}/x", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[1, 0, 0])
@@ -51,7 +60,7 @@ def build_spec(scenario: Scenario) -> mujoco.MjSpec:
             type=mujoco.mjtGeom.mjGEOM_SPHERE,
             size=[r.radius, 0, 0],
             mass=r.mass,
-            condim=1,  # frictionless contacts: the paper's robots have no friction model
+            **contact,
             rgba=list(colours[i]),  # the robot's group colour
         )
         for axis in ("x", "y"):
@@ -67,7 +76,7 @@ def build_spec(scenario: Scenario) -> mujoco.MjSpec:
             name=f"wall{k}/box",
             type=mujoco.mjtGeom.mjGEOM_BOX,
             size=[w.size[0] / 2, w.size[1] / 2, WALL_HALF_HEIGHT],
-            condim=1,
+            **contact,
             rgba=list(WALL_RGBA),
         )
 
