@@ -46,6 +46,18 @@ def robot_colors(n: int) -> NDArray[np.uint8]:
     return rgba
 
 
+def run_colors(scenario: Any, n: int) -> NDArray[np.uint8]:
+    """Robot colours, (N, 4) RGBA: the group's colour when the scenario has several groups (as the
+    paper's red and blue formations), else a distinct colour per robot."""
+    groups = scenario.group_list() if hasattr(scenario, "group_list") else ()
+    if len(groups) > 1:
+        rgb = np.array([g.color for g in groups for _ in range(g.count)], dtype=np.float64)
+        rgba = np.full((len(rgb), 4), 255, dtype=np.uint8)
+        rgba[:, :3] = np.round(np.clip(rgb, 0.0, 1.0) * 255.0).astype(np.uint8)
+        return rgba
+    return robot_colors(n)
+
+
 def region_boundaries(
     region: FloatArray, ref_positions: FloatArray, points: int = BOUNDARY_POINTS
 ) -> tuple[FloatArray, FloatArray, NDArray[np.bool_]]:
@@ -138,16 +150,23 @@ def draw_figure(result: Any, path: str | Path, panel_times: Sequence[float] | No
     walls = [(np.asarray(w.center, dtype=np.float64), np.asarray(w.size, dtype=np.float64))
              for w in scenario.walls]
     indices = _panel_indices(times, panel_times)
-    outer, inner, has_inner = region_boundaries(result.region, ref)
+    g_regions = getattr(result, "group_regions", None)  # (T, G, 5) when the run has groups
+    g_refs = getattr(result, "group_refs", None)  # (T, G, 2)
+    if g_regions is None or g_refs is None or np.asarray(g_regions).size == 0:
+        per_group = [(np.asarray(result.region), ref)]
+    else:
+        g_regions, g_refs = np.asarray(g_regions), np.asarray(g_refs, dtype=np.float64)
+        per_group = [(g_regions[:, g], g_refs[:, g]) for g in range(g_regions.shape[1])]
+    boundaries = [(*region_boundaries(reg, pr), pr) for reg, pr in per_group]  # (outer, inner, has, ref)
     n = positions.shape[1]
-    colours = robot_colors(n) / 255.0
+    colours = run_colors(result.scenario, n) / 255.0
     grey = np.array(INACTIVE_RGBA) / 255.0
 
     # One scale for every panel: the largest half-extent (robots, trails, region) plus a margin.
     views = []
     for k in indices:
         k0 = int(np.searchsorted(times, times[k] - TRAIL_SECONDS))
-        pts = np.concatenate([positions[k0 : k + 1].reshape(-1, 2), outer[k]])
+        pts = np.concatenate([positions[k0 : k + 1].reshape(-1, 2), *(b[0][k] for b in boundaries)])
         pts = pts[np.all(np.isfinite(pts), axis=1)]
         lo, hi = pts.min(axis=0), pts.max(axis=0)
         views.append((k0, (lo + hi) / 2.0, (hi - lo) / 2.0))
@@ -165,16 +184,17 @@ def draw_figure(result: Any, path: str | Path, panel_times: Sequence[float] | No
             trails = np.swapaxes(positions[k0 : k + 1], 0, 1)  # (N, L, 2)
             ax.add_collection(LineCollection(list(trails), colors=colours, linewidths=0.6, alpha=0.6,
                                              zorder=2))
-            ax.plot(outer[k, :, 0], outer[k, :, 1], color=np.array(REGION_RGBA) / 255.0, lw=1.2,
-                    ls="--", zorder=3)
-            if has_inner[k]:
-                ax.plot(inner[k, :, 0], inner[k, :, 1], color=np.array(REGION_RGBA) / 255.0, lw=1.2,
+            for outer, inner, has_inner, group_ref in boundaries:
+                ax.plot(outer[k, :, 0], outer[k, :, 1], color=np.array(REGION_RGBA) / 255.0, lw=1.2,
                         ls="--", zorder=3)
+                if has_inner[k]:
+                    ax.plot(inner[k, :, 0], inner[k, :, 1], color=np.array(REGION_RGBA) / 255.0,
+                            lw=1.2, ls="--", zorder=3)
+                ax.plot(*group_ref[k], marker="+", color=np.array(REFERENCE_RGBA) / 255.0, ms=8, zorder=5)
             face = np.where(active[k][:, None], colours, grey[None, :])
             circles = [Circle((float(x), float(y)), radius) for x, y in positions[k]]
             ax.add_collection(PatchCollection(circles, facecolors=face, edgecolors="black",
                                               linewidths=0.3, zorder=4))
-            ax.plot(*ref[k], marker="+", color=np.array(REFERENCE_RGBA) / 255.0, ms=8, zorder=5)
             ax.set_xlim(centre[0] - half[0], centre[0] + half[0])
             ax.set_ylim(centre[1] - half[1], centre[1] + half[1])
             ax.set_aspect("equal", adjustable="box")

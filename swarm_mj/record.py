@@ -51,7 +51,7 @@ from swarm_mj.figure import (
     REGION_RGBA,
     WALL_RGBA,
     region_boundaries,
-    robot_colors,
+    run_colors,
 )
 from swarm_mj.sim import RunResult
 
@@ -229,7 +229,8 @@ def _log_series(rec: rr.RecordingStream, result: RunResult, idx: NDArray[np.intp
 
     # Colours only where the active set changes (latest-at fills the rows between).
     changed = np.flatnonzero(np.r_[True, np.any(active[1:] != active[:-1], axis=1)])
-    colours = np.where(active[changed][:, :, None], robot_colors(n)[None], np.array(INACTIVE_RGBA, np.uint8))
+    palette = run_colors(result.scenario, n)[None]  # (1, N, 4)
+    colours = np.where(active[changed][:, :, None], palette, np.array(INACTIVE_RGBA, np.uint8))
     _send_blocks(rec, paths.robots, t[changed], 4 * n, lambda b: rr.Points2D.columns(
         colors=colours[b].reshape(-1, 4)).partition(per_row(colours[b])))
     _send_blocks(rec, paths.velocities, t[changed], 4 * n, lambda b: rr.Arrows2D.columns(
@@ -239,16 +240,23 @@ def _log_series(rec: rr.RecordingStream, result: RunResult, idx: NDArray[np.intp
     ref32 = ref.astype(np.float32)
     _send_blocks(rec, paths.reference, t, 8, lambda b: rr.Points2D.columns(positions=ref32[b]))
 
-    outer, inner, has_inner = region_boundaries(np.asarray(result.region)[idx], ref)  # (S, P+1, 2)
-    strips_per_row = 1 + has_inner.astype(np.int64)
+    # Every group's region (one group: the run's region); outer and, with a hole, inner boundary.
+    g_regions = getattr(result, "group_regions", None)
+    if g_regions is not None and np.asarray(g_regions).ndim == 3 and np.asarray(g_regions).shape[1] > 1:
+        g_refs = np.asarray(result.group_refs, dtype=np.float64)[idx]
+        parts = [region_boundaries(np.asarray(g_regions)[idx, g], g_refs[:, g])
+                 for g in range(np.asarray(g_regions).shape[1])]
+    else:
+        parts = [region_boundaries(np.asarray(result.region)[idx], ref)]
+    curves = np.stack([c for outer, inner, _ in parts for c in (outer, inner)], axis=1)  # (S, 2G, P+1, 2)
+    keep = np.stack([k for _, _, has in parts for k in (np.ones_like(has), has)], axis=1)  # (S, 2G)
+    strips_per_row = keep.sum(axis=1).astype(np.int64)
 
     def region_block(b: slice) -> Any:
-        both = np.stack([outer[b], inner[b]], axis=1)  # (B, 2, P+1, 2)
-        keep = np.stack([np.ones_like(has_inner[b]), has_inner[b]], axis=1).reshape(-1)
-        strips = both.reshape(-1, BOUNDARY_POINTS + 1, 2)[keep].astype(np.float32)
+        strips = curves[b][keep[b]].astype(np.float32)  # (strips in the block, P+1, 2)
         return rr.LineStrips2D.columns(strips=strips).partition(strips_per_row[b])
 
-    _send_blocks(rec, paths.region, t, 2 * 8 * (BOUNDARY_POINTS + 1), region_block)
+    _send_blocks(rec, paths.region, t, curves.shape[1] * 8 * (BOUNDARY_POINTS + 1), region_block)
 
     for name, series in result.metrics.items():
         values = np.asarray(series, dtype=np.float64)[idx]

@@ -17,7 +17,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from swarm_mj.arrays import temporary_sibling
-from swarm_mj.figure import INACTIVE_RGBA, WALL_RGBA, region_boundaries, robot_colors
+from swarm_mj.figure import INACTIVE_RGBA, WALL_RGBA, region_boundaries, run_colors
 
 FloatArray = NDArray[np.float64]
 
@@ -72,7 +72,7 @@ def write_video(result: Any, path: str | Path, fps: int = 20, speedup: float = 2
     span = _view_span(result)
     scale = FRAME_SIZE / span  # px per m
     n = result.positions.shape[1]
-    colors = robot_colors(n)[:, :3]
+    colors = run_colors(result.scenario, n)[:, :3]
     grey = np.array(INACTIVE_RGBA[:3], dtype=np.uint8)
     disc = _disc_offsets(int(round(result.scenario.robots.radius * scale)))
     outer, inner, has_inner = region_boundaries(result.region, result.ref_positions, BOUNDARY_DOTS)
