@@ -100,6 +100,29 @@ def _parser() -> argparse.ArgumentParser:
                      help="record every K-th control step in compare.rrd")
     cmp.add_argument("--quiet", action="store_true", help="no progress on stderr")
 
+    sw = sub.add_parser("sweep", help="Cartesian product of parameter values x seeds x dynamics -> CSV",
+                        description="Run every combination of --set values, seeds and dynamics in "
+                        "parallel (worker processes, or Ray tasks with --ray), one CSV row per run; "
+                        "rerunning the same command skips rows already in --out. With --summarize, "
+                        "print pass rates and mean ± spread per parameter value of a finished CSV.")
+    sw.add_argument("scenario", metavar="SCENARIO", nargs="?")
+    sw.add_argument("--seeds", type=_seed_list, default=[0], metavar="LIST", help="e.g. 0-99")
+    sw.add_argument("--set", action="append", default=[], metavar="KEY=V1,V2,...", dest="grid",
+                    help="a parameter and its values, e.g. controller.k_v=1.0,1.3,2.0 (repeatable)")
+    sw.add_argument("--dynamics", default="contact", metavar="LIST",
+                    help="contact, ideal or contact,ideal (default: contact)")
+    sw.add_argument("--workers", type=int, default=os.cpu_count() or 1, metavar="N",
+                    help="worker processes (default: the number of CPUs)")
+    sw.add_argument("--ray", metavar="ADDRESS", nargs="?", const="local",
+                    help="run as Ray tasks: on the cluster at ADDRESS (e.g. ray://head:10001 or "
+                    "auto), or on a local Ray instance without an address (needs the 'ray' extra)")
+    sw.add_argument("--out", type=Path, default=Path("sweep.csv"), metavar="FILE.csv")
+    sw.add_argument("--summarize", type=Path, metavar="FILE.csv", help="summarize a sweep's CSV")
+    sw.add_argument("--metric", default="inside_fraction", help="metric to summarize (final value)")
+    sw.add_argument("--plot", type=Path, metavar="FILE.png", help="with --summarize: plot --metric")
+    sw.add_argument("--plot-param", metavar="KEY", help="parameter on the plot's x axis")
+    sw.add_argument("--quiet", action="store_true", help="no progress on stderr")
+
     bench = sub.add_parser("bench", help="cost of the step loop over MuJoCo's bare mj_step",
                            description="Measure, per physics step and for each robot count, the bare "
                            "mj_step floor, the whole loop and its parts, and recording; print ratios to "
@@ -257,6 +280,33 @@ def cmd_compare(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def cmd_sweep(args: argparse.Namespace) -> int:
+    from swarm_mj.sweep import parse_grid, summarize, sweep
+
+    if args.summarize:
+        if not args.summarize.is_file():
+            raise ScenarioError(f"{args.summarize}: no such sweep CSV")
+        print(summarize(args.summarize, args.metric, args.plot_param, args.plot))
+        return EXIT_OK
+    if not args.scenario:
+        raise ScenarioError("sweep: give a SCENARIO (or --summarize FILE.csv)")
+    dynamics = [d.strip() for d in args.dynamics.split(",") if d.strip()]
+    bad = [d for d in dynamics if d not in ("contact", "ideal")]
+    if bad or not dynamics:
+        raise ScenarioError(f"--dynamics {args.dynamics}: use contact, ideal or contact,ideal")
+    if args.workers < 1:
+        raise ScenarioError(f"--workers {args.workers}: must be >= 1")
+    path = scenario_path(args.scenario)
+    load_scenario(path)  # the file's own errors first, with their lines
+    text = path.read_text()
+    grid = parse_grid(args.grid)
+    report = None if args.quiet else (lambda line: sys.stderr.write(line + "\n"))
+    done, failed, skipped = sweep(text, str(path), grid, args.seeds, dynamics, args.out,
+                                  args.workers, args.ray, report)
+    print(f"{done} runs done now, {skipped} already in {args.out}, {failed} failed or not passed")
+    return EXIT_OK
+
+
 def cmd_bench(args: argparse.Namespace) -> int:
     from swarm_mj.bench import format_bench, run_bench, write_bench
 
@@ -383,7 +433,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     handlers = {"run": cmd_run, "model": cmd_model, "validate": cmd_validate, "list": cmd_list,
                 "figure": cmd_figure, "rerun-from": cmd_rerun_from, "compare": cmd_compare,
-                "bench": cmd_bench}
+                "bench": cmd_bench, "sweep": cmd_sweep}
     try:
         return handlers[args.command](args)
     except ScenarioError as err:
