@@ -17,6 +17,24 @@ simulation: {timestep: 0.002, control_period: 0.01, duration: 1.0, dynamics: ide
 """
 
 
+# Two robots driven head-on by the shape term alone (no APF, no consensus, no network, no plant
+# forces): with bodies they must collide, as points they pass through each other.
+HEAD_ON = """
+robots: {count: 2, radius: 0.3, mass: 1.0, force_limit: 5.0}
+initial: {center: [0.0, 0.0], size: [4.0, 0.5], speed_max: 0.0, min_separation: 0.0}
+reference: {velocity: [0.0, 0.0]}
+regions: [{start: 0.0, shape: circle, radius: 0.5}]
+controller: {k_q: 0.0, k_v: 0.0, network: false, shape_mode: force, shape_accel_max: 5.0}
+plant: {dynamics: {model: none}, disturbance: {model: none}}
+simulation: {duration: 3.0}
+"""
+
+
+@pytest.fixture
+def head_on_text() -> str:
+    return HEAD_ON
+
+
 @pytest.fixture
 def small_text() -> str:
     return textwrap.dedent(SMALL)

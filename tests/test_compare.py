@@ -17,17 +17,6 @@ simulation: {duration: 1.0}
 expect: ["inside_fraction >= 0.95 at t=1"]
 """
 
-HEAD_ON = """
-robots: {count: 2, radius: 0.3, force_limit: 5.0}
-initial: {size: [4.0, 0.5], speed_max: 0.0, min_separation: 0.0}
-reference: {velocity: [0.0, 0.0]}
-regions: [{start: 0.0, shape: circle, radius: 0.5}]
-controller: {k_q: 0.0, k_v: 0.0, network: false, shape_mode: force, shape_accel_max: 5.0}
-plant: {dynamics: {model: none}, disturbance: {model: none}}
-simulation: {duration: 2.0}
-expect: ["min_distance > 0.5 at end"]
-"""
-
 
 def test_no_possible_contact_gives_identical_runs(tmp_path):
     cmp = compare(parse_scenario(FAR_APART, "far.yaml"), [0, 1])
@@ -39,8 +28,10 @@ def test_no_possible_contact_gives_identical_runs(tmp_path):
     assert all(row["difference_mean"] in (0, None) for row in table.values())
 
 
-def test_outputs_hold_both_runs(tmp_path):
-    cmp = compare(parse_scenario(HEAD_ON, "headon.yaml"), [0])
+def test_outputs_hold_both_runs(tmp_path, head_on_text):
+    cmp = compare(
+        parse_scenario(head_on_text + 'expect: ["min_distance > 0.5 at end"]\n', "headon.yaml"), [0]
+    )
     paths = {p.name: p for p in write_outputs(cmp, tmp_path)}
     assert {"table.csv", "table.json", "compare.rrd"} <= set(paths)
     doc = json.loads(paths["table.json"].read_text())

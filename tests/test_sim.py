@@ -61,17 +61,9 @@ def test_contact_and_ideal_agree_when_no_contact_can_occur(small):
     assert np.max(np.abs(contact.positions - ideal.positions)) < 1e-9
 
 
-def test_contact_dynamics_keep_robots_apart():
+def test_contact_dynamics_keep_robots_apart(head_on_text):
     # Two robots driven head-on with no APF: contacts must stop them overlapping; ideal lets them pass.
-    text = """
-robots: {count: 2, radius: 0.3, mass: 1.0, force_limit: 5.0}
-initial: {center: [0.0, 0.0], size: [4.0, 0.5], speed_max: 0.0, min_separation: 0.0}
-reference: {velocity: [0.0, 0.0]}
-regions: [{start: 0.0, shape: circle, radius: 0.5}]
-controller: {k_q: 0.0, k_v: 0.0, network: false, shape_mode: force, shape_accel_max: 5.0}
-plant: {dynamics: {model: none}, disturbance: {model: none}}
-simulation: {duration: 3.0}
-"""
+    text = head_on_text
     sc = parse_scenario(text, "headon.yaml")
     contact = Simulation(sc, dynamics="contact").run()
     ideal = Simulation(sc, dynamics="ideal").run()
@@ -102,24 +94,14 @@ def test_same_seed_gives_identical_trajectories(small, dynamics):
     assert not np.array_equal(a.positions, c.positions)
 
 
-HEAD_ON = """
-robots: {count: 2, radius: 0.3, mass: 1.0, force_limit: 5.0}
-initial: {center: [0.0, 0.0], size: [4.0, 0.5], speed_max: 0.0, min_separation: 0.0}
-reference: {velocity: [0.0, 0.0]}
-regions: [{start: 0.0, shape: circle, radius: 0.5}]
-controller: {k_q: 0.0, k_v: 0.0, network: false, shape_mode: force, shape_accel_max: 5.0}
-plant: {dynamics: {model: none}, disturbance: {model: none}}
-simulation: {duration: 3.0}
-"""
 
-
-def test_harder_contacts_penetrate_less_and_friction_changes_the_model():
-    soft = Simulation(parse_scenario(HEAD_ON + "contact: {solref: [0.05, 1.0]}", "soft.yaml")).run()
-    hard = Simulation(parse_scenario(HEAD_ON + "contact: {solref: [0.004, 1.0]}", "hard.yaml")).run()
+def test_harder_contacts_penetrate_less_and_friction_changes_the_model(head_on_text):
+    soft = Simulation(parse_scenario(head_on_text + "contact: {solref: [0.05, 1.0]}", "soft.yaml")).run()
+    hard = Simulation(parse_scenario(head_on_text + "contact: {solref: [0.004, 1.0]}", "hard.yaml")).run()
     overlap = lambda r: 0.6 - r.metrics["min_distance"].min()  # noqa: E731
     assert 0 < overlap(hard) < overlap(soft)
     assert hard.metrics["contact_force"].max() > 0
-    rough = Simulation(parse_scenario(HEAD_ON + "contact: {friction: 0.8}", "rough.yaml"))
+    rough = Simulation(parse_scenario(head_on_text + "contact: {friction: 0.8}", "rough.yaml"))
     geom = rough.model.geom("robot0/body")
     assert geom.condim[0] == 3 and geom.friction[0] == 0.8
-    assert Simulation(parse_scenario(HEAD_ON, "plain.yaml")).model.geom("robot0/body").condim[0] == 1
+    assert Simulation(parse_scenario(head_on_text, "plain.yaml")).model.geom("robot0/body").condim[0] == 1
