@@ -34,21 +34,32 @@ def sample_initial_state(scenario: Scenario, seed: int | None = None) -> Initial
     group, then tau. The loader refuses areas too small for this to finish.
     """
     rng = np.random.default_rng(scenario.seed if seed is None else seed)
-    kept = np.zeros((0, 2))
-    for group in scenario.group_list():
+    groups = scenario.group_list()
+    seps = [max(g.initial.min_separation, 2.0 * scenario.robots.radius) for g in groups]
+    # A candidate only needs checking against robots in its own and the 8 surrounding cells of side
+    # >= every separation: the same decisions as comparing with every kept robot, in O(1) each.
+    cell = max(max(seps), 1e-9)
+    cells: dict[tuple[int, int], list[int]] = {}
+    kept: list[tuple[float, float]] = []
+    for group, sep in zip(groups, seps, strict=True):
         init = group.initial
-        sep = max(init.min_separation, 2.0 * scenario.robots.radius)
         lo = np.asarray(init.center) - 0.5 * np.asarray(init.size)
         target = len(kept) + group.count
         while len(kept) < target:
             batch = lo + rng.uniform(0.0, 1.0, (max(64, group.count), 2)) * np.asarray(init.size)
-            for q in batch:
+            for x, y in batch.tolist():
                 if len(kept) == target:
                     break
-                if len(kept) == 0 or np.min(np.sum((kept - q) ** 2, axis=1)) >= sep * sep:
-                    kept = np.vstack([kept, q])
-    velocities = np.concatenate([
-        rng.uniform(-g.initial.speed_max, g.initial.speed_max, (g.count, 2)) for g in scenario.group_list()
-    ])
+                cx, cy = int(np.floor(x / cell)), int(np.floor(y / cell))
+                near = (
+                    j for dx in (-1, 0, 1) for dy in (-1, 0, 1) for j in cells.get((cx + dx, cy + dy), ())
+                )
+                if all((kept[j][0] - x) ** 2 + (kept[j][1] - y) ** 2 >= sep * sep for j in near):
+                    cells.setdefault((cx, cy), []).append(len(kept))
+                    kept.append((x, y))
+    positions = np.array(kept, dtype=np.float64).reshape(-1, 2)
+    velocities = np.concatenate(
+        [rng.uniform(-g.initial.speed_max, g.initial.speed_max, (g.count, 2)) for g in scenario.group_list()]
+    )
     tau = rng.uniform(0.0, 1.0, scenario.robots.count)
-    return InitialState(positions=kept, velocities=velocities, tau=tau)
+    return InitialState(positions=positions, velocities=velocities, tau=tau)
