@@ -13,6 +13,8 @@ Names are systematic: ``robot{i}`` (body), ``robot{i}/x`` and ``robot{i}/y`` (jo
 
 from __future__ import annotations
 
+import hashlib
+import os
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -23,14 +25,22 @@ from numpy.typing import NDArray
 from swarm_mj.config import Scenario
 from swarm_mj.initial import sample_initial_state
 
+LARGE_SWARM = 1000  # robots from which the compiled model is cached and the arena sized explicitly
+CACHE_FORMAT = 1  # bump when build_spec changes what it builds
 WALL_HALF_HEIGHT = 0.5  # m; walls are boxes tall enough to meet the robots' spheres at z = 0
 WALL_RGBA = (0.45, 0.45, 0.5, 1.0)
 _SOLVERS = {"CG": mujoco.mjtSolver.mjSOL_CG, "Newton": mujoco.mjtSolver.mjSOL_NEWTON,
             "PGS": mujoco.mjtSolver.mjSOL_PGS}
 
 
-def build_spec(scenario: Scenario) -> mujoco.MjSpec:
-    """Build the model of a scenario. Pure: the same scenario gives the same spec."""
+def build_spec(scenario: Scenario, keyframe: bool = True) -> mujoco.MjSpec:
+    """Build the model of a scenario. Pure: the same scenario gives the same spec.
+
+    Args:
+        scenario: The scenario.
+        keyframe: Add the seed's start state as keyframe ``start`` (for the viewer and ``models/``);
+            the simulation sets its state itself and leaves it out, so one model serves every seed.
+    """
     spec = mujoco.MjSpec()
     spec.modelname = scenario.name or "swarm"
     spec.option.gravity = [0.0, 0.0, 0.0]
@@ -40,6 +50,11 @@ def build_spec(scenario: Scenario) -> mujoco.MjSpec:
     r = scenario.robots
     # The largest force the plant may need is bounded by the speed limit; keep the viewer scaled.
     spec.stat.extent = float(max(scenario.initial.size) * 2)
+    if r.count >= LARGE_SWARM:
+        # The default arena is sized for worst cases and reserves tens of GB at 10,000 bodies; the
+        # broadphase needs about 4 nbody^2 bytes of stack (NOTES: 1 GB worked at 10,000).
+        bodies = r.count + len(scenario.walls) + 1
+        spec.memory = max(256 * 2**20, 8 * bodies**2 + 50_000 * bodies)  # bytes
 
     colours = [(*g.color, 1.0) for g in scenario.group_list() for _ in range(g.count)]
     con = scenario.contact
@@ -80,11 +95,45 @@ def build_spec(scenario: Scenario) -> mujoco.MjSpec:
             rgba=list(WALL_RGBA),
         )
 
-    # The seed's start state as a keyframe, so the file opens in MuJoCo's viewer as the run starts.
-    start = sample_initial_state(scenario)
-    spec.add_key(name="start", qpos=start.positions.ravel().tolist(),
-                 qvel=start.velocities.ravel().tolist())
+    if keyframe:  # the seed's start state, so the file opens in MuJoCo's viewer as the run starts
+        start = sample_initial_state(scenario)
+        spec.add_key(name="start", qpos=start.positions.ravel().tolist(),
+                     qvel=start.velocities.ravel().tolist())
     return spec
+
+
+def _cache_key(scenario: Scenario) -> str:
+    """Everything the compiled model depends on (not the seed: the model has no keyframe)."""
+    sim = scenario.simulation
+    colours = [g.color for g in scenario.group_list()] + [g.count for g in scenario.group_list()]
+    parts = (CACHE_FORMAT, mujoco.__version__, scenario.name, scenario.robots, scenario.walls,
+             scenario.contact, sim.timestep, sim.solver, scenario.initial.size, colours)
+    return hashlib.sha256(repr(parts).encode()).hexdigest()[:20]
+
+
+def cache_dir() -> Path:
+    """Where compiled models are cached: $SWARM_MJ_CACHE, else ~/.cache/swarm_mj."""
+    return Path(os.environ.get("SWARM_MJ_CACHE") or Path.home() / ".cache" / "swarm_mj")
+
+
+def compiled_model(scenario: Scenario) -> mujoco.MjModel:
+    """The compiled model for a run. Large swarms are cached as MJB files, because building the spec
+    is quadratic in bodies in MuJoCo 4.0 (about 2.6 s at 5,000 robots) while loading takes
+    milliseconds; a cache that cannot be written is skipped."""
+    if scenario.robots.count < LARGE_SWARM:
+        return build_spec(scenario, keyframe=False).compile()
+    path = cache_dir() / f"{_cache_key(scenario)}.mjb"
+    if path.is_file():
+        return mujoco.MjModel.from_binary_path(str(path))
+    model = build_spec(scenario, keyframe=False).compile()
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+        mujoco.mj_saveModel(model, str(tmp), None)
+        tmp.replace(path)
+    except OSError:
+        pass  # a read-only home is no reason to fail a run
+    return model
 
 
 @dataclass(frozen=True)

@@ -22,7 +22,7 @@ from swarm_mj.config import Dynamics, FailEvent, Scenario
 from swarm_mj.events import Formations, choose_failures
 from swarm_mj.expectations import METRICS, CheckResult, evaluate, parse_expectation
 from swarm_mj.initial import sample_initial_state
-from swarm_mj.model import ModelIndex, build_spec, index_model
+from swarm_mj.model import ModelIndex, compiled_model, index_model
 from swarm_mj.neighbors import neighbor_pairs
 from swarm_mj.plant import Plant
 from swarm_mj.walls import inside_walls, wall_bounds
@@ -164,7 +164,7 @@ class Simulation:
         sim = replace(sim, dynamics=dynamics or sim.dynamics, duration=duration or sim.duration)
         scenario = replace(scenario, seed=scenario.seed if seed is None else seed, simulation=sim)
         self.scenario = scenario
-        self.model = build_spec(scenario).compile()
+        self.model = compiled_model(scenario)
         if sim.dynamics == "ideal":
             self.model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONTACT
         self.data = mujoco.MjData(self.model)

@@ -65,3 +65,25 @@ def test_checked_in_models_equal_what_the_builder_makes(path):
     assert model_file.exists(), f"run: swarm-mj model {path} -o {model_file}"
     assert model_file.read_text() == model_xml(load_scenario(path))
     mujoco.MjModel.from_xml_path(str(model_file))  # and it loads as MJCF
+
+
+def test_large_models_are_cached_and_the_cached_one_runs_the_same(tmp_path, monkeypatch):
+    from swarm_mj.bench import scaled_scenario
+    from swarm_mj.model import LARGE_SWARM, compiled_model
+    from swarm_mj.sim import Simulation
+
+    monkeypatch.setenv("SWARM_MJ_CACHE", str(tmp_path))
+    sc = scaled_scenario(LARGE_SWARM, 0.05)
+    fresh = compiled_model(sc)
+    assert len(list(tmp_path.glob("*.mjb"))) == 1
+    cached = compiled_model(sc)  # loaded from the file
+    assert cached.nbody == fresh.nbody and cached.nu == fresh.nu and cached.nkey == 0
+    np.testing.assert_array_equal(cached.geom_size, fresh.geom_size)
+    monkeypatch.setenv("SWARM_MJ_CACHE", str(tmp_path / "empty"))
+    a = Simulation(sc).run()  # cache miss: compiled from the spec
+    b = Simulation(sc).run()  # cache hit: loaded from the MJB file
+    np.testing.assert_array_equal(a.positions, b.positions)
+    monkeypatch.setenv("SWARM_MJ_CACHE", str(tmp_path))
+    other = scaled_scenario(LARGE_SWARM + 1, 0.05)
+    compiled_model(other)
+    assert len(list(tmp_path.glob("*.mjb"))) == 2  # another model, another file
