@@ -385,6 +385,23 @@ def rbf_features(centres: FloatArray, width: float, mu: FloatArray) -> FloatArra
     return np.exp(-np.maximum(d2, 0.0) / width**2)
 
 
+def rbf_features_grid(params: ControllerParams, mu: FloatArray) -> FloatArray:
+    """The same basis as :func:`rbf_features` for the grid of :func:`rbf_centres`, computed by axis.
+
+    With centres on a Cartesian grid, exp(-||mu - c||^2 / eta^2) is the product over the four axes
+    of exp(-(mu_d - c_d)^2 / eta^2): 3 + 3 + 7 + 7 exponentials per robot instead of 441, in the
+    centre order of :func:`rbf_centres` (itertools.product order), (N, n).
+    """
+    nb = np.asarray(params.rbf_neighbor_levels, dtype=np.float64)
+    tr = np.asarray(params.rbf_tracking_levels, dtype=np.float64)
+    w2 = params.rbf_width**2
+    f = [np.exp(-((mu[:, d, None] - levels[None, :]) ** 2) / w2) for d, levels in enumerate((nb, nb, tr, tr))]
+    phi = f[0][:, :, None, None, None] * f[1][:, None, :, None, None]
+    phi = phi * f[2][:, None, None, :, None]
+    phi = phi * f[3][:, None, None, None, :]
+    return phi.reshape(len(mu), -1)
+
+
 _GroupTargets = list[tuple[NDArray[np.bool_], regions.Shape, FloatArray, FloatArray]]
 
 
@@ -412,7 +429,8 @@ def step(
 
     Args:
         params: Gains and design choices.
-        centres: RBF centres from :func:`rbf_centres`, (n, 4).
+        centres: RBF centres from :func:`rbf_centres`, (n, 4); the basis is evaluated by axis
+            (:func:`rbf_features_grid`), which is exact for exactly these centres.
         state: Current RBF weights and detection ranges.
         obs: What the robots sense.
         dt: Control period, s (the weights are integrated over it).
@@ -484,7 +502,7 @@ def step(
     weights = state.weights if everyone else state.weights[idx]  # (N_a, n, 2); never written to
     if params.network:
         mu = np.concatenate([e_v, e_vr], axis=1)  # (N_a, 4), eq. (18)
-        phi = rbf_features(centres, params.rbf_width, mu)  # (N_a, n)
+        phi = rbf_features_grid(params, mu)  # (N_a, n), the basis of eq. (19) at ``centres``
         f_hat = np.einsum("nk,nkc->nc", phi, weights)
         u -= f_hat
         # eq. (21), one Euler step: Phi += dt gamma [phi e_s^T (d_i + beta) - k_F Phi], written as

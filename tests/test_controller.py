@@ -15,8 +15,14 @@ CIRCLE = regions.circle(5.0)
 
 def _obs(p, v, shape=CIRCLE, v_r=(0.0, 0.0), active=None):
     p = np.asarray(p, dtype=float)
-    return ctl.Observation(p, np.asarray(v, dtype=float), np.zeros(2), np.asarray(v_r, dtype=float),
-                           shape, np.ones(len(p), bool) if active is None else np.asarray(active))
+    return ctl.Observation(
+        p,
+        np.asarray(v, dtype=float),
+        np.zeros(2),
+        np.asarray(v_r, dtype=float),
+        shape,
+        np.ones(len(p), bool) if active is None else np.asarray(active),
+    )
 
 
 def _step(params, obs, state=None):
@@ -138,3 +144,14 @@ def test_inactive_robots_are_neither_controlled_nor_sensed():
     out, _ = _step(PARAMS, _obs(p, [[0.0, 0.0], [0.0, 0.0]], active=[True, False]))
     np.testing.assert_array_equal(out.u, 0.0)
     assert out.degree.tolist() == [0, 0]
+
+
+def test_separable_rbf_basis_equals_the_distance_form_of_eq_19():
+    mu = np.random.default_rng(11).uniform(-12, 12, (50, 4))
+    centres = ctl.rbf_centres(PARAMS)
+    np.testing.assert_allclose(
+        ctl.rbf_features_grid(PARAMS, mu),
+        ctl.rbf_features(centres, PARAMS.rbf_width, mu),
+        rtol=1e-9,
+        atol=1e-300,
+    )
