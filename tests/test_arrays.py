@@ -3,28 +3,17 @@
 from __future__ import annotations
 
 import json
-import textwrap
 from pathlib import Path
 
 import numpy as np
 import pytest
+from fixture_texts import ring_run
 
 from swarm_mj import parse_scenario
 from swarm_mj.arrays import load_run, save_run
 from swarm_mj.sim import RunResult, Simulation
 
-TEXT = textwrap.dedent("""
-    name: arrays_test
-    seed: 5
-    robots: {count: 6, radius: 0.25, mass: 1.5, force_limit: 30.0}
-    initial: {center: [0.0, 0.0], size: [12.0, 12.0], speed_max: 1.0, min_separation: 2.0}
-    reference: {position: [0.0, 0.0], velocity: [1.0, 0.0]}
-    regions:
-      - {start: 0.0, shape: circle, radius: 3.0}
-    walls:
-      - {center: [20.0, 1.0], size: [1.0, 4.0]}
-    simulation: {timestep: 0.002, control_period: 0.01, duration: 0.5, dynamics: ideal}
-""")
+TEXT = ring_run("arrays_test", seed=5, radius=0.25, wall_y=1.0, duration=0.5, hole=False)
 
 
 @pytest.fixture(scope="module")

@@ -4,28 +4,17 @@ from __future__ import annotations
 
 import struct
 import sys
-import textwrap
 from pathlib import Path
 
 import pytest
+from fixture_texts import ring_run
 
 from swarm_mj import parse_scenario
 from swarm_mj.arrays import load_run, save_run
 from swarm_mj.figure import DPI, FIGSIZE, draw_figure
 from swarm_mj.sim import RunResult, Simulation
 
-TEXT = textwrap.dedent("""
-    name: figure_test
-    robots: {count: 6, radius: 0.2, mass: 1.5, force_limit: 30.0}
-    initial: {center: [0.0, 0.0], size: [12.0, 12.0], speed_max: 1.0, min_separation: 2.0}
-    reference: {position: [0.0, 0.0], velocity: [1.0, 0.0]}
-    regions:
-      - {start: 0.0, shape: circle, radius: 3.0}
-      - {start: 0.5, blend: 0.5, shape: ring, inner: 1.0, outer: 3.5}
-    walls:
-      - {center: [9.0, 0.0], size: [1.0, 4.0]}
-    simulation: {timestep: 0.002, control_period: 0.01, duration: 1.5, dynamics: ideal}
-""")
+TEXT = ring_run("figure_test", wall_x=9.0)
 
 
 @pytest.fixture(scope="module")

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import dataclasses
-import textwrap
 from pathlib import Path
 from typing import Any
 
@@ -11,6 +10,7 @@ import numpy as np
 import pyarrow as pa
 import pytest
 import yaml
+from fixture_texts import ring_run
 from rerun.chunk import RrdReader
 
 from swarm_mj import parse_scenario
@@ -34,19 +34,7 @@ from swarm_mj.sim import RunResult, Simulation
 
 # Six robots for 1.5 s; the circle turns into a ring from t = 0.5 s so the region has a hole at the
 # end; one wall far ahead of the start area.
-TEXT = textwrap.dedent("""
-    name: rec_test
-    seed: 3
-    robots: {count: 6, radius: 0.2, mass: 1.5, force_limit: 30.0}
-    initial: {center: [0.0, 0.0], size: [12.0, 12.0], speed_max: 1.0, min_separation: 2.0}
-    reference: {position: [0.0, 0.0], velocity: [1.0, 0.0]}
-    regions:
-      - {start: 0.0, shape: circle, radius: 3.0}
-      - {start: 0.5, blend: 0.5, shape: ring, inner: 1.0, outer: 3.5}
-    walls:
-      - {center: [20.0, 0.0], size: [1.0, 4.0]}
-    simulation: {timestep: 0.002, control_period: 0.01, duration: 1.5, dynamics: ideal}
-""")
+TEXT = ring_run("rec_test", seed=3)
 N = 6
 SAMPLES = 151  # t = 0, 0.01, ..., 1.5 s
 
