@@ -419,7 +419,6 @@ def _targets(obs: Observation, idx: IntArray) -> _GroupTargets:
 
 def step(
     params: ControllerParams,
-    centres: FloatArray,
     state: ControllerState,
     obs: Observation,
     dt: float,
@@ -429,8 +428,6 @@ def step(
 
     Args:
         params: Gains and design choices.
-        centres: RBF centres from :func:`rbf_centres`, (n, 4); the basis is evaluated by axis
-            (:func:`rbf_features_grid`), which is exact for exactly these centres.
         state: Current RBF weights and detection ranges.
         obs: What the robots sense.
         dt: Control period, s (the weights are integrated over it).
@@ -502,7 +499,7 @@ def step(
     weights = state.weights if everyone else state.weights[idx]  # (N_a, n, 2); never written to
     if params.network:
         mu = np.concatenate([e_v, e_vr], axis=1)  # (N_a, 4), eq. (18)
-        phi = rbf_features_grid(params, mu)  # (N_a, n), the basis of eq. (19) at ``centres``
+        phi = rbf_features_grid(params, mu)  # (N_a, n): eq. (19) at the centres of rbf_centres
         f_hat = np.einsum("nk,nkc->nc", phi, weights)
         u -= f_hat
         # eq. (21), one Euler step: Phi += dt gamma [phi e_s^T (d_i + beta) - k_F Phi], written as

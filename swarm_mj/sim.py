@@ -179,9 +179,7 @@ class Simulation:
         self.plant = Plant(pl.dynamics.model, pl.dynamics.params, pl.disturbance.model,
                            pl.disturbance.params, start.tau)
         self.params = scenario.controller
-        self.centres = ctl.rbf_centres(self.params)
         self.state = ctl.initial_state(self.params, n)
-        self.schedule = scenario.schedule()
         self.formations = Formations(scenario)
         self.group = np.asarray(scenario.group_of_robot(), dtype=np.int64)  # (N,)
         self.active = np.ones(n, dtype=bool)
@@ -401,7 +399,7 @@ class Simulation:
                     else:
                         obs = ctl.Observation(p, v, p_refs, v_refs, group_shapes, self.active,
                                               group=self.group, obstacle=obstacle)
-                    out, new_state = ctl.step(self.params, self.centres, self.state, obs, control_dt)
+                    out, new_state = ctl.step(self.params, self.state, obs, control_dt)
                     tock = clock()
                     spent["control"] += tock - tick
                     mean_force = impulse / control_dt if k else 0.0  # N, over the last period

@@ -26,9 +26,8 @@ def _obs(p, v, shape=CIRCLE, v_r=(0.0, 0.0), active=None):
 
 
 def _step(params, obs, state=None):
-    centres = ctl.rbf_centres(params)
     state = state or ctl.initial_state(params, len(obs.positions))
-    return ctl.step(params, centres, state, obs, 0.01)
+    return ctl.step(params, state, obs, 0.01)
 
 
 def test_robot_at_rest_inside_alone_gets_no_control():
@@ -104,7 +103,7 @@ def test_adaptive_law_eq_21_one_euler_step():
     obs = _obs([[2.0, 0.0]], [[2.0, -1.0]])  # inside: no shape term
     centres = ctl.rbf_centres(params)
     w0 = np.random.default_rng(5).normal(size=(1, len(centres), 2))
-    out, new = ctl.step(params, centres, ctl.ControllerState(w0), obs, 0.01)
+    out, new = ctl.step(params, ctl.ControllerState(w0), obs, 0.01)
     mu = np.concatenate([np.zeros(2), obs.velocities[0]])  # no neighbours: e_iv = 0
     phi = np.exp(-np.sum((mu - centres) ** 2, axis=1) / params.rbf_width**2)
     e_s = params.beta * obs.velocities[0]
@@ -117,13 +116,12 @@ def test_weights_stay_bounded_under_bounded_inputs():
     # With leakage k_F the weights converge to phi e_s (d + beta) / k_F: bounded by the inputs.
     rng = np.random.default_rng(6)
     params = PARAMS
-    centres = ctl.rbf_centres(params)
     state = ctl.initial_state(params, 10)
     bound = 0.0
     for _ in range(3000):
         p = rng.uniform(-3, 3, (10, 2))
         v = rng.uniform(-3, 3, (10, 2))
-        out, state = ctl.step(params, centres, state, _obs(p, v), 0.01)
+        out, state = ctl.step(params, state, _obs(p, v), 0.01)
         e_bound = np.max(np.linalg.norm(out.e_s, axis=1) * (out.degree + params.beta))
         bound = max(bound, e_bound / params.k_F)
     per_weight = np.abs(state.weights).max()

@@ -195,19 +195,18 @@ def test_fixed_mode_ignores_range_state_and_matches_an_all_default_state():
     params = ctl.ControllerParams()
     centres = ctl.rbf_centres(params)
     obs = ctl.Observation(p, v, np.zeros(2), np.array([1.0, 0.0]), regions.circle(3.0), np.ones(20, bool))
-    a, _ = ctl.step(params, centres, ctl.ControllerState(np.zeros((20, len(centres), 2))), obs, 0.01)
-    b, _ = ctl.step(params, centres, ctl.initial_state(params, 20)._replace(ranges=np.full(20, 9.0)), obs, 0.01)  # noqa: E501
+    a, _ = ctl.step(params, ctl.ControllerState(np.zeros((20, len(centres), 2))), obs, 0.01)
+    b, _ = ctl.step(params, ctl.initial_state(params, 20)._replace(ranges=np.full(20, 9.0)), obs, 0.01)  # noqa: E501
     np.testing.assert_array_equal(a.u, b.u)
 
 
 def test_inert_bodies_are_repelled_as_obstacles_but_are_not_neighbours():
     params = ctl.ControllerParams()
-    centres = ctl.rbf_centres(params)
     p = np.array([[0.0, 0.0], [0.5, 0.0]])
     v = np.array([[0.0, 0.0], [3.0, 0.0]])
     obs = ctl.Observation(p, v, np.zeros(2), np.zeros(2), regions.circle(5.0), np.array([True, False]),
                           obstacle=np.array([False, True]))
-    out, _ = ctl.step(params, centres, ctl.initial_state(params, 2), obs, 0.01)
+    out, _ = ctl.step(params, ctl.initial_state(params, 2), obs, 0.01)
     assert out.degree[0] == 0  # no consensus with the dead body's velocity
     # eq. (9)-(12) away from the body (2 k_q c / r^3 = 128 m/s^2 at 0.5 m), bounded by apf_accel_max
     np.testing.assert_allclose(out.u[0], [-min(2 * params.k_q * params.apf_c / 0.5**3, params.apf_accel_max), 0.0])  # noqa: E501

@@ -92,7 +92,7 @@ def test_permuting_robots_permutes_the_control(seed, n):
 
     def run(perm):
         obs = ctl.Observation(p[perm], v[perm], np.zeros(2), np.array([1.0, 0.0]), shape, np.ones(n, bool))
-        return ctl.step(params, centres, ctl.ControllerState(w[perm]), obs, 0.01)
+        return ctl.step(params, ctl.ControllerState(w[perm]), obs, 0.01)
 
     out, new = run(np.arange(n))
     perm = rng.permutation(n)
@@ -107,12 +107,11 @@ def test_weights_stay_below_their_leakage_bound(seed, speed):
     # dPhi/dt = gamma (phi e_s (d + beta) - k_F Phi) with |phi| <= 1: |Phi| <= max |e_s| (d + beta) / k_F
     rng = np.random.default_rng(seed)
     params = ctl.ControllerParams()
-    centres = ctl.rbf_centres(params)
     state = ctl.initial_state(params, 8)
     bound = 0.0
     for _ in range(200):
         p, v = rng.uniform(-4, 4, (8, 2)), rng.uniform(-speed, speed, (8, 2))
         obs = ctl.Observation(p, v, np.zeros(2), np.zeros(2), regions.circle(3.0), np.ones(8, bool))
-        out, state = ctl.step(params, centres, state, obs, 0.01)
+        out, state = ctl.step(params, state, obs, 0.01)
         bound = max(bound, float(np.max(np.abs(out.e_s) * (out.degree + params.beta)[:, None])) / params.k_F)
     assert np.all(np.isfinite(state.weights)) and np.abs(state.weights).max() <= bound + 1e-12

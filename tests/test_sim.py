@@ -20,7 +20,6 @@ def _reference_run(sc):
     plant = Plant(pl.dynamics.model, pl.dynamics.params, pl.disturbance.model, pl.disturbance.params,
                   start.tau)
     params = sc.controller
-    centres = ctl.rbf_centres(params)
     state = ctl.initial_state(params, len(p))
     sched = sc.schedule()
     dt, every = sc.simulation.timestep, round(sc.simulation.control_period / sc.simulation.timestep)
@@ -35,7 +34,7 @@ def _reference_run(sc):
             samples.append(p.copy())
             obs = ctl.Observation(p.copy(), v.copy(), np.asarray(sc.reference.position) + v_r * t, v_r,
                                   sched.shape_at(t), np.ones(len(p), bool))
-            out, state = ctl.step(params, centres, state, obs, sc.simulation.control_period)
+            out, state = ctl.step(params, state, obs, sc.simulation.control_period)
             force = np.clip(m * out.u, -limit, limit)
         a = (force + m * plant.accel(t, v)) * inv_m
         v = v + dt * a
