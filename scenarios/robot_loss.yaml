@@ -22,6 +22,15 @@ regions:
   - {start: 0.0, shape: circle, radius: 10.0}
 controller:
   range_mode: adaptive   # d_i = 1.1 x the spacing that fills the region at the sensed density
+  # The APF as a velocity offset (a gradient flow, T_c = 0.3 s, at most 1 m/s) about which the
+  # consensus is measured; as a force, the consensus and the network resist every rearrangement
+  # and the survivors' holes close at centimetres per second (README: "Loss of robots").
+  apf_mode: velocity
+  apf_speed_gain: 0.3    # s
+  apf_speed_max: 1.0     # m/s
+  # |v_is + v_ic| <= 1.5 m/s on the way in (default 2): an isolated robot coming in diagonally at
+  # 2 m/s sits at the edge of the paper's f_i runaway (fixed range, seed 0 diverged at 0.84 s)
+  shape_speed_max: 1.5   # m/s
 events:
   - fail: {time: 20.0, fraction: 0.6667, mode: vanish}   # 67 of 100, drawn from the seed
 simulation:

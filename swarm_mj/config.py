@@ -490,6 +490,8 @@ def _validate(s: Scenario, conv: _Converter) -> None:
         (("controller", "range_min"), s.controller.range_min),
         (("controller", "range_time_constant"), s.controller.range_time_constant),
         (("controller", "obstacle_range"), s.controller.obstacle_range),
+        (("controller", "apf_speed_gain"), s.controller.apf_speed_gain),
+        (("controller", "apf_speed_max"), s.controller.apf_speed_max),
     ]
     for path, value in positive:
         _require(value > 0 and math.isfinite(value), conv, path,

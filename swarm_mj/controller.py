@@ -1,7 +1,8 @@
 """The adaptive neural-network shape controller of Lan et al. (2018), eq. (5)-(21).
 
 Pure numpy, vectorised over robots, functional: :func:`step` maps (params, state, observation) to
-the control input and the next state and mutates nothing. The only state is the RBF weights.
+the control input and the next state and mutates nothing (unless the caller asks for the weights
+to be updated in place). The state is the RBF weights and the detection ranges.
 
 Control law (eq. 20), per robot i::
 
@@ -40,6 +41,21 @@ targets d_i = kappa sqrt(2 / (sqrt(3) rho_i)). With kappa >= 1 the swarm is unde
 spreads until its density is N / A, which only the region's boundary stops, so it fills the region
 evenly. When robots fail, the survivors' rho_i drops and their d_i grows by sqrt(N / N_survivors).
 
+How the APF enters is a choice too (``apf_mode``). ``"force"`` adds u_i^c = -k_q grad Psi_i to
+u_i (eq. 12, 20). Pushing a robot relative to its neighbours then raises e_iv, and both k_v e_is
+and the network resist it: with the paper's leakage the weights settle where Phi_i^T phi is about
+(||phi||^2 (d_i + beta) / k_F) e_is, about 20 (d_i + beta) 1/s for the default centres, so a
+crowd moves through itself like a very viscous fluid (holes left by failed robots closed at
+centimetres per second). ``"velocity"`` turns the push into a bounded velocity offset v_ic, a
+gradient flow on the APF potential, and measures eq. (13)-(14) about each robot's own formation
+velocity::
+
+    e_iv  = sum_j [(v_i - v_ic) - (v_j - v_jc)]
+    e_ivr = v_i - v_r - v_is - v_ic
+
+so a robot that moves as its APF asks has e_is = 0 and nothing resists it. Robots share v_j - v_jc
+instead of v_j. With v_ic = 0 this is eq. (13)-(14) exactly.
+
 Decisions the paper leaves open are fields of :class:`ControllerParams`; see the README for the
 evidence behind the defaults.
 """
@@ -60,6 +76,7 @@ FloatArray = NDArray[np.float64]
 BoolArray = NDArray[np.bool_]
 IntArray = NDArray[np.int64]
 ShapeMode = Literal["velocity", "force"]
+ApfMode = Literal["force", "velocity"]
 RangeMode = Literal["fixed", "adaptive"]
 
 
@@ -106,7 +123,13 @@ class ControllerParams:
         obstacle_range: Robots that fail inert stay bodies; survivors' APF repels them within this
             distance, m (they are not neighbours: they neither send velocities nor count for density).
         shape_mode: ``"velocity"`` or ``"force"`` (eq. 20 as written); see the module docstring.
-        shape_speed_max: Bound on |v_is| in ``"velocity"`` mode, m/s.
+        shape_speed_max: Bound on |v_is| in ``"velocity"`` mode, m/s (and on |v_is + v_ic| with
+            ``apf_mode="velocity"``).
+        apf_mode: ``"force"`` (eq. 12: u_i^c = -k_q grad Psi_i is added to u_i, as written) or
+            ``"velocity"`` (the push becomes a velocity offset v_ic of each robot's own formation
+            velocity; see the module docstring and :func:`apf_velocity_offset`).
+        apf_speed_gain: T_c of ``apf_mode="velocity"``: v_ic = T_c (-k_q grad Psi_i), s.
+        apf_speed_max: Bound on |v_ic|, m/s.
         shape_accel_max: Bound on |k_g grad G_i| in ``"force"`` mode, m/s^2; ``inf`` applies
             eq. (7) unbounded.
         objective_scale: Scaling of the shape objective functions (see :mod:`swarm_mj.regions`).
@@ -138,6 +161,9 @@ class ControllerParams:
     obstacle_range: float = 1.0
     shape_mode: ShapeMode = "velocity"
     shape_speed_max: float = 2.0
+    apf_mode: ApfMode = "force"
+    apf_speed_gain: float = 0.3
+    apf_speed_max: float = 1.0
     shape_accel_max: float = 4.0
     objective_scale: regions.ObjectiveScale = "paper"
     min_distance: float = 0.05
@@ -201,6 +227,7 @@ class ControlOutput(NamedTuple):
         degree: Neighbour count d_i, (N,).
         pairs: Neighbour pairs (i, j) among all robots, each (P,) (i or j senses the other).
         ranges: Detection range d_i used at this step, (N,), m (0 for inactive robots).
+        weight_norm_sq: ||Phi_i||^2 after this step, (N,) (0 for inactive robots).
     """
 
     u: FloatArray
@@ -209,6 +236,7 @@ class ControlOutput(NamedTuple):
     degree: FloatArray
     pairs: tuple[NDArray[np.int64], NDArray[np.int64]]
     ranges: FloatArray | None = None
+    weight_norm_sq: FloatArray | None = None
 
 
 def initial_state(params: ControllerParams, n_robots: int) -> ControllerState:
@@ -235,6 +263,27 @@ def shape_term(params: ControllerParams, shape: regions.Shape, rel: FloatArray) 
     raw = -params.k_g * regions.potential_gradient(shape, rel, params.objective_scale)
     bound = params.shape_speed_max if params.shape_mode == "velocity" else params.shape_accel_max
     return _bounded(raw, bound)
+
+
+def apf_velocity_offset(
+    params: ControllerParams, apf: FloatArray, shape_offset: FloatArray | None
+) -> FloatArray:
+    """The APF push -k_q grad Psi_i (eq. 12) as a velocity offset v_ic, (N, 2), m/s.
+
+    v_ic = sat(T_c sat(-k_q grad Psi_i, apf_accel_max), apf_speed_max): a gradient flow on the
+    APF potential with time constant T_c = ``apf_speed_gain`` (s). With the velocity-mode shape
+    offset v_is, robots outside the region (v_is != 0) drop the part of v_ic that opposes v_is (the
+    crowd inside must not hold them out) and |v_is + v_ic| <= shape_speed_max, the bound that keeps
+    the paper's f_i (cubic in v) within the actuators on the way in.
+    """
+    v_ic = _bounded(params.apf_speed_gain * _bounded(apf, params.apf_accel_max), params.apf_speed_max)
+    if shape_offset is None:
+        return v_ic
+    s_norm = np.linalg.norm(shape_offset, axis=1, keepdims=True)  # (N, 1)
+    s_hat = shape_offset / np.maximum(s_norm, 1e-12)
+    against = np.minimum(np.einsum("nk,nk->n", v_ic, s_hat), 0.0)[:, None] * (s_norm > 1e-9)
+    v_ic = v_ic - against * s_hat
+    return _bounded(shape_offset + v_ic, params.shape_speed_max) - shape_offset
 
 
 def apf_term(
@@ -375,6 +424,44 @@ def adaptive_ranges(
     return np.clip(target, params.range_min, h)
 
 
+ADAPTIVE_LAW_BLOCK = 64  # robots per block: 64 x 441 x 2 weights (450 kB) stay in cache
+
+
+def adaptive_law_step(
+    weights: FloatArray, phi: FloatArray, drive: FloatArray, decay: float, out: FloatArray
+) -> tuple[FloatArray, FloatArray]:
+    """The network's output and one Euler step of the adaptive law (21), block by block.
+
+    Phi_i^T phi_i (eq. 20) uses the weights before the step; then
+    out = decay Phi + phi (x) drive with decay = 1 - dt gamma k_F and drive = dt gamma (d_i + beta)
+    e_is, i.e. Phi += dt gamma [phi e_s^T (d_i + beta) - k_F Phi]. ``out`` may be ``weights``
+    itself. Each block of robots is read once while it is in cache, for the output, the update and
+    the new weights' squared norm.
+
+    Args:
+        weights: Phi_hat, (N, n, 2).
+        phi: The basis phi(mu_i), (N, n).
+        drive: (N, 2).
+        decay: Dimensionless.
+        out: Where the new weights go, (N, n, 2).
+
+    Returns:
+        f_hat = Phi_i^T phi_i, (N, 2), and ||Phi_i||^2 after the step, (N,).
+    """
+    n = len(weights)
+    f_hat = np.empty((n, 2))
+    norm_sq = np.empty(n)
+    for s in range(0, n, ADAPTIVE_LAW_BLOCK):
+        e = min(n, s + ADAPTIVE_LAW_BLOCK)
+        w, ph, o = weights[s:e], phi[s:e], out[s:e]
+        f_hat[s:e] = np.matmul(ph[:, None, :], w)[:, 0, :]
+        np.multiply(w, decay, out=o)
+        o += ph[:, :, None] * drive[s:e, None, :]
+        flat = o.reshape(e - s, -1)
+        norm_sq[s:e] = np.einsum("ij,ij->i", flat, flat)
+    return f_hat, norm_sq
+
+
 def rbf_features(centres: FloatArray, width: float, mu: FloatArray) -> FloatArray:
     """Gaussian basis phi_k(mu_i) = exp(-||mu_i - varsigma_k||^2 / eta^2), eq. (19); (N, n)."""
     d2 = (
@@ -422,6 +509,8 @@ def step(
     state: ControllerState,
     obs: Observation,
     dt: float,
+    *,
+    in_place: bool = False,
 ) -> tuple[ControlOutput, ControllerState]:
     """One control step: the law (20), one explicit-Euler step of the adaptive law (21) and, in
     ``"adaptive"`` range mode, one filter step of the detection ranges.
@@ -431,6 +520,10 @@ def step(
         state: Current RBF weights and detection ranges.
         obs: What the robots sense.
         dt: Control period, s (the weights are integrated over it).
+        in_place: Write the new weights into ``state.weights`` instead of a new array. The result is
+            the same; a caller that never looks at the old state (the step loop) saves allocating
+            and filling N x n x 2 floats per step (70 MB at 10,000 robots). By default the step is
+            pure and mutates nothing.
 
     Returns:
         The control output and the next state.
@@ -455,9 +548,11 @@ def step(
     if params.range_mode == "fixed":
         ranges = np.full(len(idx), params.detection_range)
         li, lj = neighbor_pairs(p, params.detection_range)
-        e_v, e_vr, degree = velocity_errors(params, v, v_r, li, lj)
         apf = apf_term(params, p, li, lj)
         out_pairs = (idx[li], idx[lj])
+
+        def errors(vel: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
+            return velocity_errors(params, vel, v_r, li, lj)
     else:
         ranges = ranges_all[idx]  # (N_a,)
         ui, uj = neighbor_pairs(p, float(ranges.max()) if len(ranges) else 0.0)
@@ -465,7 +560,6 @@ def step(
         mi, mj = dist <= ranges[ui], dist <= ranges[uj]  # i senses j / j senses i
         di = np.concatenate([ui[mi], uj[mj]])  # directed "di senses dj"
         dj = np.concatenate([uj[mi], ui[mj]])
-        e_v, e_vr, degree = velocity_errors_directed(v, v_r, di, dj)
         c = params.apf_c * (ranges / params.detection_range) ** 3 if params.apf_scales_with_range else None
         apf = apf_directed(params, p, di, dj, c=c)
         either = mi | mj
@@ -475,6 +569,18 @@ def step(
             for members, shape_g, p_r_g, _ in groups:
                 apf[members] += boundary_image_push(params, shape_g, p[members] - p_r_g[None, :],
                                                     ranges[members], c_all[members])
+
+        def errors(vel: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
+            return velocity_errors_directed(vel, v_r, di, dj)
+
+    if params.apf_mode == "velocity":
+        # the APF becomes part of each robot's own formation velocity v_r + v_is + v_ic, and
+        # eq. (13)-(14) measure velocities about it (module docstring)
+        v_ic = apf_velocity_offset(params, apf, shape if params.shape_mode == "velocity" else None)
+        e_v, e_vr, degree = errors(v - v_ic)
+        apf = np.zeros_like(apf)
+    else:
+        e_v, e_vr, degree = errors(v)
 
     if obs.obstacle is not None and np.any(obs.obstacle):
         q = obs.positions[obs.obstacle]  # (N_o, 2)
@@ -496,20 +602,20 @@ def step(
     u += apf
 
     everyone = len(idx) == n
-    weights = state.weights if everyone else state.weights[idx]  # (N_a, n, 2); never written to
+    weights = state.weights if everyone else state.weights[idx]  # (N_a, n, 2)
     if params.network:
         mu = np.concatenate([e_v, e_vr], axis=1)  # (N_a, 4), eq. (18)
         phi = rbf_features_grid(params, mu)  # (N_a, n): eq. (19) at the centres of rbf_centres
-        f_hat = np.einsum("nk,nkc->nc", phi, weights)
-        u -= f_hat
-        # eq. (21), one Euler step: Phi += dt gamma [phi e_s^T (d_i + beta) - k_F Phi], written as
-        # Phi (1 - dt gamma k_F) + phi (x) (dt gamma (d_i + beta) e_s) to make one (N_a, n, 2) temporary
         drive = (dt * params.gamma) * e_s * (degree + params.beta)[:, None]  # (N_a, 2)
-        new_weights = np.einsum("nk,nc->nkc", phi, drive)
-        new_weights += (1.0 - dt * params.gamma * params.k_F) * weights
+        target = weights if in_place else np.empty_like(weights)
+        f_hat, norm_sq = adaptive_law_step(weights, phi, drive, 1.0 - dt * params.gamma * params.k_F, target)
+        u -= f_hat
+        new_weights = target
     else:
         f_hat = np.zeros_like(v)
         new_weights = weights
+        flat = weights.reshape(len(weights), -1)
+        norm_sq = np.einsum("ij,ij->i", flat, flat)
 
     new_ranges_all = ranges_all.copy()
     if params.range_mode == "adaptive" and len(idx):
@@ -524,11 +630,13 @@ def step(
     out_deg[idx] = degree
     out_ranges = np.zeros(n)
     out_ranges[idx] = ranges
+    out_norm = np.zeros(n)
+    out_norm[idx] = norm_sq
     if everyone:
         all_weights = new_weights if params.network else state.weights
     else:
-        all_weights = state.weights.copy()
+        all_weights = state.weights if in_place else state.weights.copy()
         all_weights[idx] = new_weights
     output = ControlOutput(u=out_u, e_s=out_e, f_hat=out_f, degree=out_deg, pairs=out_pairs,
-                           ranges=out_ranges)
+                           ranges=out_ranges, weight_norm_sq=out_norm)
     return output, ControllerState(weights=all_weights, ranges=new_ranges_all)

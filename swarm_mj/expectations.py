@@ -30,7 +30,7 @@ METRICS: dict[str, str] = {
     "wall_penetrations": "number of robots whose centre is inside a wall (a point robot passed into it)",
     "mean_speed_error": "mean of |v_i - v_r| over live robots, m/s",
     "consensus_error": "RMS over live robots of |e_is| (eq. 15), m/s",
-    "weight_norm": "Frobenius norm of all RBF weights, ||Phi_hat||",
+    "weight_norm": "Frobenius norm of the live robots' RBF weights, ||Phi_hat||",
     "estimation_error": "RMS over live robots of |Phi_hat^T phi - f_i|, m/s^2",
     "estimation_error_isolated": "the same over robots with no neighbour (NaN if none), m/s^2",
     "saturated_fraction": "fraction of live robots whose actuator force is at its limit on an axis",
@@ -38,7 +38,8 @@ METRICS: dict[str, str] = {
     "mean_sq_radius": "mean over live robots of (r/R)^2, r/R their normalised distance from the region's "
     "centre (eq. 8 level); 0.5 for an evenly filled disc, -> 1 when they crowd the rim",
     "largest_gap": "diameter of the largest empty circle centred in the region, over the hexagonal "
-    "spacing sqrt(2A/(sqrt(3)N)) of its N live robots (worst formation; grid of spacing/5, every 0.1 s)",
+    "spacing sqrt(2A/(sqrt(3)N)) of its N live robots (worst formation; grid of spacing/5; every "
+    "0.1 s where an expectation checks it, else every 1 s)",
     "density": "live robots inside their regions per m^2 of region (merged regions counted once)",
     "density_change": "density over the density just before the first merge, minus 1 (NaN before)",
     "merge_time": "time the first merge started, s (NaN before)",

@@ -32,7 +32,11 @@ Status = Literal["completed", "diverged", "interrupted"]
 ProgressFn = Callable[[float, float, dict[str, float]], None]
 
 INSIDE_TOLERANCE = 0.05  # fraction of the region's size (issue #2)
-COVERAGE_EVERY = 10  # control steps between evaluations of the coverage metrics (cost ~1 ms each)
+# Control steps between evaluations of the largest empty circle (about 1 ms at 100 robots, 80 ms at
+# 1,000): every 0.1 s at the default control period where an expectation checks it, else every 1 s.
+COVERAGE_EVERY_CHECKED = 10
+COVERAGE_EVERY = 100
+COVERAGE_METRICS = ("largest_gap",)
 GRID_PER_SPACING = 5  # grid points per expected spacing for the largest empty circle
 _WARNINGS = (
     (mujoco.mjtWarning.mjWARN_BADQACC, "MuJoCo reported a bad acceleration"),
@@ -189,6 +193,9 @@ class Simulation:
             (k, ev.fail) for k, ev in enumerate(scenario.events) if ev.fail is not None
         ]
         self._coverage: dict[str, float] = {}
+        checked = {parse_expectation(e).metric for e in scenario.expect}
+        self._coverage_every = (COVERAGE_EVERY_CHECKED if checked.intersection(COVERAGE_METRICS)
+                                else COVERAGE_EVERY)
         self._density_before = float("nan")
         self._samples = 0
         self.control_every = int(round(sim.control_period / sim.timestep))
@@ -290,7 +297,7 @@ class Simulation:
         else:
             density_change = density / self._density_before - 1.0
 
-        if self._samples % COVERAGE_EVERY == 0 or not self._coverage:
+        if self._samples % self._coverage_every == 0 or not self._coverage:
             gap = 0.0
             for f in formations:
                 members = label[gl] == f
@@ -312,7 +319,7 @@ class Simulation:
             "wall_penetrations": float(self._wall_overlaps(pl)),
             "mean_speed_error": mean(np.linalg.norm(vl - v_r, axis=1)),
             "consensus_error": float(np.sqrt(mean(np.sum(out.e_s[live] ** 2, axis=1)))),
-            "weight_norm": float(np.linalg.norm(self.state.weights)),
+            "weight_norm": float(np.sqrt(np.sum(out.weight_norm_sq[live]))),
             "estimation_error": float(np.sqrt(mean(np.sum(f_err**2, axis=1)))),
             "estimation_error_isolated": _rms_norm(f_err[out.degree[live] == 0]),
             "saturated_fraction": mean(np.any(np.abs(force) >= robots.force_limit, axis=1)),
@@ -399,7 +406,7 @@ class Simulation:
                     else:
                         obs = ctl.Observation(p, v, p_refs, v_refs, group_shapes, self.active,
                                               group=self.group, obstacle=obstacle)
-                    out, new_state = ctl.step(self.params, self.state, obs, control_dt)
+                    out, new_state = ctl.step(self.params, self.state, obs, control_dt, in_place=True)
                     tock = clock()
                     spent["control"] += tock - tick
                     mean_force = impulse / control_dt if k else 0.0  # N, over the last period

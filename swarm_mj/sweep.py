@@ -91,6 +91,7 @@ def run_job(job: Job) -> dict[str, Any]:
         summary = result.summary()
         row.update(status=result.status, passed=result.passed, error=result.message)
         row.update({f"check: {c['check']}": c["passed"] for c in summary["checks"]})
+        row.update({f"worst: {c['check']}": c["observed"] for c in summary["checks"]})
         row.update(summary["final_metrics"])
     except Exception as err:  # noqa: BLE001 - a sweep records every failure and goes on
         row.update(status="error", passed=False, error=f"{type(err).__name__}: {err}")
@@ -100,7 +101,7 @@ def run_job(job: Job) -> dict[str, Any]:
 
 def columns(grid_keys: Sequence[str], expect: Sequence[str]) -> list[str]:
     return [*grid_keys, *KEY_COLUMNS, *RESULT_COLUMNS, *(f"check: {e.strip()}" for e in expect),
-            *METRICS]
+            *(f"worst: {e.strip()}" for e in expect), *METRICS]
 
 
 def _done_keys(path: Path, header: list[str], n_keys: int) -> set[tuple[str, ...]]:

@@ -112,6 +112,25 @@ def test_adaptive_law_eq_21_one_euler_step():
     np.testing.assert_allclose(out.f_hat[0], phi @ w0[0], rtol=1e-12)
 
 
+def test_in_place_step_equals_the_pure_step_across_blocks_and_failures():
+    rng = np.random.default_rng(7)
+    n = 2 * ctl.ADAPTIVE_LAW_BLOCK + 11  # three blocks, the last one partial
+    p, v = rng.uniform(-10, 10, (n, 2)), rng.uniform(-3, 3, (n, 2))
+    w0 = rng.normal(size=(n, len(ctl.rbf_centres(PARAMS)), 2))
+    for active in (np.ones(n, bool), rng.random(n) < 0.4):
+        obs = _obs(p, v, v_r=(1.0, 0.5), active=active)
+        pure_out, pure = ctl.step(PARAMS, ctl.ControllerState(w0.copy()), obs, 0.01)
+        state = ctl.ControllerState(w0.copy())
+        out, new = ctl.step(PARAMS, state, obs, 0.01, in_place=True)
+        assert new.weights is state.weights  # no new (N, n, 2) array
+        np.testing.assert_array_equal(new.weights, pure.weights)
+        np.testing.assert_array_equal(new.weights[~active], w0[~active])  # failed robots frozen
+        np.testing.assert_array_equal(out.u, pure_out.u)
+        # the per-robot norms the step reports are those of the new weights
+        expected = np.where(active, np.sum(pure.weights**2, axis=(1, 2)), 0.0)
+        np.testing.assert_allclose(out.weight_norm_sq, expected, rtol=1e-12)
+
+
 def test_weights_stay_bounded_under_bounded_inputs():
     # With leakage k_F the weights converge to phi e_s (d + beta) / k_F: bounded by the inputs.
     rng = np.random.default_rng(6)
@@ -153,3 +172,44 @@ def test_separable_rbf_basis_equals_the_distance_form_of_eq_19():
         rtol=1e-9,
         atol=1e-300,
     )
+
+
+def _velocity_apf(**kw):
+    return replace(PARAMS, apf_mode="velocity", network=False, **kw)
+
+
+def test_velocity_apf_is_eq_12_to_15_when_no_neighbour_is_in_range():
+    p, v = [[0.0, 0.0], [3.0, 0.0]], [[0.4, -0.2], [-1.0, 0.5]]  # 3 m apart, range 1.5 m
+    force, _ = _step(replace(PARAMS, network=False), _obs(p, v, v_r=(1.0, 0.0)))
+    velocity, _ = _step(_velocity_apf(), _obs(p, v, v_r=(1.0, 0.0)))
+    np.testing.assert_array_equal(velocity.u, force.u)
+
+
+def test_velocity_apf_is_a_bounded_gradient_flow_with_no_feedback_against_it():
+    params = _velocity_apf()
+    p = np.array([[0.0, 0.0], [1.0, 0.0]])  # 1 m apart: -k_q grad Psi = 2 k_q c / r^3 = 16 m/s^2
+    push = min(2 * params.k_q * params.apf_c / 1.0**3, params.apf_accel_max)
+    v_ic = min(params.apf_speed_gain * push, params.apf_speed_max)
+    # robots moving apart exactly at v_r + v_ic: e_iv = e_ivr = 0, so u = 0 (the force mode would
+    # push them further and its consensus would brake them)
+    v = np.array([[1.0 - v_ic, 0.0], [1.0 + v_ic, 0.0]])
+    out, _ = _step(params, _obs(p, v, v_r=(1.0, 0.0)))
+    np.testing.assert_allclose(out.e_s, 0.0, atol=1e-12)
+    np.testing.assert_allclose(out.u, 0.0, atol=1e-12)
+    # at rest: e_iv = -(v_ic - v_jc) and e_ivr = -v_ic, so u drives them apart, symmetrically
+    out, _ = _step(params, _obs(p, np.zeros((2, 2))))
+    assert out.u[0, 0] < 0 < out.u[1, 0] and np.isclose(out.u[0, 0], -out.u[1, 0])
+
+
+def test_velocity_apf_never_holds_a_robot_outside_its_region():
+    params = _velocity_apf()
+    # robot 0 just outside the circle (r = 5 m), robot 1 inside, 0.8 m closer to the centre: the
+    # APF pushes 0 outward, the region term pulls it in; the outward part is dropped
+    p = np.array([[5.3, 0.0], [4.5, 0.0]])
+    out, _ = _step(params, _obs(p, np.zeros((2, 2))))
+    assert out.u[0, 0] < 0  # towards the region
+    shape = ctl.shape_term(params, CIRCLE, p)
+    v_ic = ctl.apf_velocity_offset(params, np.array([[30.0, 0.0], [0.0, 0.0]]), shape)
+    assert np.einsum("k,k->", v_ic[0], shape[0]) >= 0
+    assert np.linalg.norm(shape[0] + v_ic[0]) <= params.shape_speed_max + 1e-12
+    assert np.linalg.norm(v_ic, axis=1).max() <= params.apf_speed_max + 1e-12

@@ -237,10 +237,10 @@ def test_robot_loss_survivors_refill_the_circle_better_than_with_a_fixed_range(d
     adaptive = run_scenario(load_scenario(path, {"events.0.fail.mode": mode}), dynamics=dynamics)
     fixed = run_scenario(load_scenario(path, {"events.0.fail.mode": mode, "controller.range_mode": "fixed"}),
                          dynamics=dynamics)
+    assert adaptive.status == "completed", adaptive.message
+    # the scenario's own checks: 33 live, >= 95% inside, (r/R)^2 in 0.40-0.60, largest empty circle
+    # <= 1.5 spacings at t = 30 s, and no survivor trapped outside at the end
+    assert [c.expectation.text for c in adaptive.checks if not c.passed] == []
     k = int(np.argmin(np.abs(adaptive.times - 30.0)))
-    assert adaptive.metrics["live_robots"][k] == 33
-    assert adaptive.metrics["inside_fraction"][k] >= 0.95
-    assert 0.40 <= adaptive.metrics["mean_sq_radius"][k] <= 0.60
     assert abs(adaptive.metrics["mean_sq_radius"][k] - 0.5) < abs(fixed.metrics["mean_sq_radius"][k] - 0.5)
     assert adaptive.metrics["largest_gap"][k] < fixed.metrics["largest_gap"][k]
-    assert adaptive.metrics["inside_fraction"][-1] == 1.0  # no survivor trapped outside

@@ -81,10 +81,11 @@ def test_loader_accepts_or_raises_one_line_scenario_error(doc):
 
 
 @settings(max_examples=30, deadline=None)
-@given(seed=st.integers(0, 2**31 - 1), n=st.integers(2, 25))
-def test_permuting_robots_permutes_the_control(seed, n):
+@given(seed=st.integers(0, 2**31 - 1), n=st.integers(2, 25), apf_mode=st.sampled_from(["force", "velocity"]),
+       range_mode=st.sampled_from(["fixed", "adaptive"]))
+def test_permuting_robots_permutes_the_control(seed, n, apf_mode, range_mode):
     rng = np.random.default_rng(seed)
-    params = ctl.ControllerParams()
+    params = ctl.ControllerParams(apf_mode=apf_mode, range_mode=range_mode)
     centres = ctl.rbf_centres(params)
     p, v = rng.uniform(-8, 8, (n, 2)), rng.uniform(-3, 3, (n, 2))
     w = rng.normal(size=(n, len(centres), 2))
@@ -92,7 +93,7 @@ def test_permuting_robots_permutes_the_control(seed, n):
 
     def run(perm):
         obs = ctl.Observation(p[perm], v[perm], np.zeros(2), np.array([1.0, 0.0]), shape, np.ones(n, bool))
-        return ctl.step(params, ctl.ControllerState(w[perm]), obs, 0.01)
+        return ctl.step(params, ctl.ControllerState(w[perm], np.full(n, 2.0)), obs, 0.01)
 
     out, new = run(np.arange(n))
     perm = rng.permutation(n)

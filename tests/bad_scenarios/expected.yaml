@@ -45,3 +45,4 @@ wall_over_start.yaml: '{path}:7: walls[0].center: [0.0, 0.0]: the wall overlaps 
 wall_zero_size.yaml: '{path}:7: walls[0].size: [0.0, 2.0] must be > 0'
 wrong_type_count.yaml: '{path}:1: robots.count: ''six'' is not an integer'
 zero_robots.yaml: '{path}:1: robots.count: 0 must be a positive finite number'
+apf_speed_max_negative.yaml: '{path}:4: controller.apf_speed_max: -1.0 must be a positive finite number'
