@@ -242,8 +242,10 @@ class ControlOutput(NamedTuple):
 def initial_state(params: ControllerParams, n_robots: int) -> ControllerState:
     """Zero RBF weights, as the paper starts; every detection range at ``detection_range``."""
     n = len(rbf_centres(params))
-    return ControllerState(weights=np.zeros((n_robots, n, 2)),
-                           ranges=np.full(n_robots, params.detection_range))
+    # (N, n, 2) with the centre axis contiguous in memory (a transposed (N, 2, n) array): the
+    # adaptive law's outer product and the network's output then run on rows of n floats
+    weights = np.zeros((n_robots, 2, n)).transpose(0, 2, 1)
+    return ControllerState(weights=weights, ranges=np.full(n_robots, params.detection_range))
 
 
 def _bounded(x: FloatArray, bound: float) -> FloatArray:
@@ -428,19 +430,21 @@ ADAPTIVE_LAW_BLOCK = 64  # robots per block: 64 x 441 x 2 weights (450 kB) stay 
 
 
 def adaptive_law_step(
-    weights: FloatArray, phi: FloatArray, drive: FloatArray, decay: float, out: FloatArray
+    params: ControllerParams, weights: FloatArray, mu: FloatArray, drive: FloatArray, decay: float,
+    out: FloatArray,
 ) -> tuple[FloatArray, FloatArray]:
     """The network's output and one Euler step of the adaptive law (21), block by block.
 
-    Phi_i^T phi_i (eq. 20) uses the weights before the step; then
+    With phi_i = phi(mu_i) (eq. 19), Phi_i^T phi_i (eq. 20) uses the weights before the step; then
     out = decay Phi + phi (x) drive with decay = 1 - dt gamma k_F and drive = dt gamma (d_i + beta)
     e_is, i.e. Phi += dt gamma [phi e_s^T (d_i + beta) - k_F Phi]. ``out`` may be ``weights``
-    itself. Each block of robots is read once while it is in cache, for the output, the update and
-    the new weights' squared norm.
+    itself. Each block of robots has its basis evaluated and its weights read once while they are in
+    cache, for the output, the update and the new weights' squared norm.
 
     Args:
+        params: The RBF centres and width.
         weights: Phi_hat, (N, n, 2).
-        phi: The basis phi(mu_i), (N, n).
+        mu: The network's input (e_iv, e_ivr), (N, 4), m/s (eq. 18).
         drive: (N, 2).
         decay: Dimensionless.
         out: Where the new weights go, (N, n, 2).
@@ -453,12 +457,13 @@ def adaptive_law_step(
     norm_sq = np.empty(n)
     for s in range(0, n, ADAPTIVE_LAW_BLOCK):
         e = min(n, s + ADAPTIVE_LAW_BLOCK)
-        w, ph, o = weights[s:e], phi[s:e], out[s:e]
-        f_hat[s:e] = np.matmul(ph[:, None, :], w)[:, 0, :]
+        # (B, 2, n) views: contiguous rows for weights made by initial_state
+        w, o = weights[s:e].transpose(0, 2, 1), out[s:e].transpose(0, 2, 1)
+        ph = rbf_features_grid(params, mu[s:e])  # (B, n)
+        f_hat[s:e] = np.matmul(w, ph[:, :, None])[:, :, 0]
         np.multiply(w, decay, out=o)
-        o += ph[:, :, None] * drive[s:e, None, :]
-        flat = o.reshape(e - s, -1)
-        norm_sq[s:e] = np.einsum("ij,ij->i", flat, flat)
+        o += drive[s:e, :, None] * ph[:, None, :]
+        norm_sq[s:e] = np.einsum("ijk,ijk->i", o, o)
     return f_hat, norm_sq
 
 
@@ -605,10 +610,10 @@ def step(
     weights = state.weights if everyone else state.weights[idx]  # (N_a, n, 2)
     if params.network:
         mu = np.concatenate([e_v, e_vr], axis=1)  # (N_a, 4), eq. (18)
-        phi = rbf_features_grid(params, mu)  # (N_a, n): eq. (19) at the centres of rbf_centres
         drive = (dt * params.gamma) * e_s * (degree + params.beta)[:, None]  # (N_a, 2)
         target = weights if in_place else np.empty_like(weights)
-        f_hat, norm_sq = adaptive_law_step(weights, phi, drive, 1.0 - dt * params.gamma * params.k_F, target)
+        decay = 1.0 - dt * params.gamma * params.k_F
+        f_hat, norm_sq = adaptive_law_step(params, weights, mu, drive, decay, target)
         u -= f_hat
         new_weights = target
     else:

@@ -105,10 +105,15 @@ def nearest_distance(points: FloatArray, sites: FloatArray, cell: float) -> Floa
             total = int(count.sum())
             if total == 0:
                 continue
-            which = np.repeat(np.arange(len(points)), count)
-            site = order[np.repeat(lo - np.cumsum(count) + count, count) + np.arange(total)]
-            dist = np.linalg.norm(points[which] - sites[site], axis=1)
-            np.minimum.at(best, which, dist)
+            has = np.flatnonzero(count)
+            which = np.repeat(has, count[has])  # ascending: each point's candidates are contiguous
+            start = np.cumsum(count) - count
+            site = order[np.repeat(lo[has] - start[has], count[has]) + np.arange(total)]
+            diff = points[which] - sites[site]
+            dist2 = np.einsum("kc,kc->k", diff, diff)
+            # the nearest candidate of each point: a segmented minimum (ufunc.at is far slower)
+            seg = np.minimum.reduceat(dist2, start[has])
+            best[has] = np.minimum(best[has], np.sqrt(seg))
     far = np.flatnonzero(best > cell)
     for chunk in np.array_split(far, max(1, len(far) * len(sites) // 1_000_000)):
         if len(chunk):  # dense, in chunks of about a million distances
