@@ -108,6 +108,35 @@ def bench_size(n: int, seconds: float, repeats: int, warmup: float) -> dict[str,
     }
 
 
+def jam_scenario(solver: str, friction: float, n: int = 400, seconds: float = 4.0) -> Scenario:
+    """n robots of radius 0.2 m (50 m^2 of robot at n = 400) driven into a 4 m circle (50 m^2) with
+    the APF off: a jammed crowd of about 120 contacts, for choosing the solver."""
+    base = scaled_scenario(n, seconds)
+    return dataclasses.replace(
+        base, name=f"jam_{n}",
+        regions=(RegionConfig(shape="circle", radius=4.0),),
+        initial=dataclasses.replace(base.initial, size=(20.0, 20.0)),
+        controller=dataclasses.replace(base.controller, k_q=0.0),
+        contact=dataclasses.replace(base.contact, friction=friction),
+        simulation=dataclasses.replace(base.simulation, solver=solver),  # type: ignore[arg-type]
+    )
+
+
+def solver_jam(solvers: Sequence[str] = ("CG", "Newton"), frictions: Sequence[float] = (0.0, 0.5),
+               settle: float = 2.0) -> list[dict[str, Any]]:
+    """Physics cost per step of each solver in :func:`jam_scenario`, after ``settle`` s (s)."""
+    rows = []
+    for friction in frictions:
+        for solver in solvers:
+            result = Simulation(jam_scenario(solver, friction), dynamics="contact").run()
+            steps = round(float(result.times[-1]) / result.scenario.simulation.timestep)
+            late = result.times > settle
+            rows.append({"solver": solver, "friction": friction, "status": result.status,
+                         "physics_s": result.timings["physics"] / steps,
+                         "contacts": float(np.mean(result.metrics["robot_robot_contacts"][late]))})
+    return rows
+
+
 def run_bench(sizes: Sequence[int], seconds: float = 1.0, repeats: int = 3, warmup: float = 0.5,
               progress: Callable[[str], None] | None = None) -> dict[str, Any]:
     rows = []

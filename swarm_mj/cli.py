@@ -132,6 +132,9 @@ def _parser() -> argparse.ArgumentParser:
     bench.add_argument("--seconds", type=float, default=1.0, help="simulated seconds per measured run")
     bench.add_argument("--repeats", type=int, default=3, help="repeats per size (medians are reported)")
     bench.add_argument("--out", type=Path, default=Path("bench.json"), metavar="FILE.json")
+    bench.add_argument("--solvers", action="store_true",
+                       help="instead: physics cost of CG and Newton in a jammed crowd (400 robots, "
+                            "about 120 contacts), frictionless and with friction 0.5")
 
     again = sub.add_parser("rerun-from", help="repeat a run from its --summary JSON and compare",
                            description="Repeat the run(s) a summary describes (scenario text, seed, "
@@ -308,8 +311,13 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    from swarm_mj.bench import format_bench, run_bench, write_bench
+    from swarm_mj.bench import format_bench, run_bench, solver_jam, write_bench
 
+    if args.solvers:
+        for row in solver_jam():
+            print(f"{row['solver']:6s} friction {row['friction']:.1f}  {row['physics_s'] * 1e6:7.1f} us/step"
+                  f"  {row['contacts']:5.1f} contacts  {row['status']}")
+        return EXIT_OK
     if args.seconds <= 0 or args.repeats < 1:
         raise ScenarioError("--seconds must be > 0 and --repeats >= 1")
     doc = run_bench(args.robots, args.seconds, args.repeats,

@@ -125,6 +125,7 @@ class RunResult:
             "passed": self.passed,
             "simulated_time": float(self.times[-1]) if len(self.times) else 0.0,
             "wall_time": self.wall_time,
+            "timings": {part: round(seconds, 6) for part, seconds in self.timings.items()},
             "checks": [
                 {"check": c.expectation.text, "passed": c.passed, "observed": c.observed,
                  "observed_time": c.observed_time}
