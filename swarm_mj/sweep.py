@@ -112,7 +112,10 @@ def _done_keys(path: Path, header: list[str], n_keys: int) -> set[tuple[str, ...
         existing = next(reader, None)
         if existing != header:
             raise ScenarioError(f"{path}: holds another sweep (its columns differ); use another --out")
-        return {tuple(row[:n_keys]) for row in reader if len(row) == len(header)}
+        status = header.index("status")
+        # an interrupted run (its worker was signalled) is not done: a resumed sweep runs it again
+        return {tuple(row[:n_keys]) for row in reader
+                if len(row) == len(header) and row[status] != "interrupted"}
 
 
 def _cell(value: Any) -> str:
@@ -134,8 +137,15 @@ class _Local:
             for future in finished:
                 yield future.result()
 
-    def close(self) -> None:
+    def close(self, interrupted: bool = False) -> None:
+        processes = list((getattr(self.pool, "_processes", None) or {}).values())
         self.pool.shutdown(wait=False, cancel_futures=True)
+        if interrupted:
+            # Jobs already handed to a worker are not cancelled by shutdown, and the interpreter
+            # would wait for them at exit; the rows finished so far are on disk, so stop now. SIGKILL:
+            # a forked worker keeps the CLI's SIGTERM handler, which only interrupts its current run.
+            for process in processes:
+                process.kill()
 
 
 class _Ray:
@@ -158,7 +168,7 @@ class _Ray:
             finished, pending = self.ray.wait(pending, num_returns=1)
             yield self.ray.get(finished[0])
 
-    def close(self) -> None:
+    def close(self, interrupted: bool = False) -> None:
         pass  # the caller's Ray session (or the cluster) stays up
 
 
@@ -178,6 +188,7 @@ def sweep(text: str, file: str, grid: dict[str, list[str]], seeds: Sequence[int]
     backend: _Local | _Ray = _Ray(ray_address) if ray_address else _Local(workers)
     finished = failures = 0
     started = time.perf_counter()
+    interrupted = True  # until the loop ends normally
     try:
         with open(out, "a", newline="") as fh:
             writer = csv.writer(fh)
@@ -193,8 +204,9 @@ def sweep(text: str, file: str, grid: dict[str, list[str]], seeds: Sequence[int]
                     rate = (time.perf_counter() - started) / finished
                     progress(f"{finished}/{len(todo)} runs ({skipped} already done), {failures} failed "
                              f"or not passed, about {rate * (len(todo) - finished):.0f} s left")
+        interrupted = False
     finally:
-        backend.close()
+        backend.close(interrupted)
     return finished, failures, skipped
 
 

@@ -71,3 +71,16 @@ def test_sweep_through_ray_equals_the_local_run(tmp_path):
     assert [strip(r) for r in sorted(_rows(local), key=key)] == [
         strip(r) for r in sorted(_rows(remote), key=key)
     ]
+
+
+def test_an_interrupted_row_is_run_again_on_resume(tmp_path):
+    out = tmp_path / "s.csv"
+    assert sweep(TEXT, "t.yaml", {}, [0, 1], ["ideal"], out, workers=1) == (2, 0, 0)
+    rows = _rows(out)
+    rows[0]["status"] = "interrupted"  # what a worker signalled mid-run writes
+    with open(out, "w", newline="") as fh:
+        writer = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        writer.writeheader()
+        writer.writerows(rows)
+    assert sweep(TEXT, "t.yaml", {}, [0, 1], ["ideal"], out, workers=1) == (1, 0, 1)
+    assert _rows(out)[-1]["seed"] == rows[0]["seed"] and _rows(out)[-1]["status"] == "completed"
