@@ -31,6 +31,8 @@ controller:
   # |v_is + v_ic| <= 1.5 m/s on the way in (default 2): an isolated robot coming in diagonally at
   # 2 m/s sits at the edge of the paper's f_i runaway (fixed range, seed 0 diverged at 0.84 s)
   shape_speed_max: 1.5   # m/s
+  # Less residual motion, a thinner margin on the gap (README: "The taper"): --set
+  # controller.apf_taper=0.2 --set controller.range_factor=1.3 --set controller.apf_speed_gain=0.5
 events:
   - fail: {time: 20.0, fraction: 0.6667, mode: vanish}   # 67 of 100, drawn from the seed
 simulation:

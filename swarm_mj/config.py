@@ -504,6 +504,8 @@ def _validate(s: Scenario, conv: _Converter) -> None:
         value = getattr(s.controller, name)
         _require(value >= 0 and math.isfinite(value), conv, ("controller", name),
                  f"{value!r} must be a finite number >= 0")
+    _require(0.0 <= s.controller.apf_taper < 1.0, conv, ("controller", "apf_taper"),
+             f"{s.controller.apf_taper!r} must be in [0, 1) (a fraction of the detection range)")
     _require(len(s.controller.rbf_neighbor_levels) > 0, conv, ("controller", "rbf_neighbor_levels"),
              "needs at least one level")
     _require(len(s.controller.rbf_tracking_levels) > 0, conv, ("controller", "rbf_tracking_levels"),

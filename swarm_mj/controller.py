@@ -128,6 +128,10 @@ class ControllerParams:
         apf_mode: ``"force"`` (eq. 12: u_i^c = -k_q grad Psi_i is added to u_i, as written) or
             ``"velocity"`` (the push becomes a velocity offset v_ic of each robot's own formation
             velocity; see the module docstring and :func:`apf_velocity_offset`).
+        apf_taper: Fraction of the detection range over which the APF fades smoothly to zero
+            (see :func:`range_taper`); 0 is eq. (9) as written, which drops to zero at d. With
+            ``c_i`` growing like d_i^3, the jump at d_i is large, and robots crossing it kept the
+            adaptive-range swarm moving (README: "Loss of robots").
         apf_speed_gain: T_c of ``apf_mode="velocity"``: v_ic = T_c (-k_q grad Psi_i), s.
         apf_speed_max: Bound on |v_ic|, m/s.
         shape_accel_max: Bound on |k_g grad G_i| in ``"force"`` mode, m/s^2; ``inf`` applies
@@ -162,6 +166,7 @@ class ControllerParams:
     shape_mode: ShapeMode = "velocity"
     shape_speed_max: float = 2.0
     apf_mode: ApfMode = "force"
+    apf_taper: float = 0.0
     apf_speed_gain: float = 0.3
     apf_speed_max: float = 1.0
     shape_accel_max: float = 4.0
@@ -288,6 +293,18 @@ def apf_velocity_offset(
     return _bounded(shape_offset + v_ic, params.shape_speed_max) - shape_offset
 
 
+def range_taper(params: ControllerParams, r: FloatArray, d: FloatArray | float) -> FloatArray:
+    """Factor that fades the APF to zero over the outer ``apf_taper`` fraction of the range d.
+
+    smoothstep((d - r) / (apf_taper d)): 1 inside (1 - apf_taper) d, 0 at d, C1 in between; 1
+    everywhere with ``apf_taper = 0`` (eq. 9 as written, which jumps to zero at d).
+    """
+    if params.apf_taper <= 0:
+        return np.ones_like(r)
+    x = np.clip((d - r) / (params.apf_taper * d), 0.0, 1.0)
+    return x * x * (3.0 - 2.0 * x)
+
+
 def apf_term(
     params: ControllerParams, p: FloatArray, i: NDArray[np.int64], j: NDArray[np.int64]
 ) -> FloatArray:
@@ -297,7 +314,10 @@ def apf_term(
     """
     diff = p[i] - p[j]  # (P, 2)
     r2 = np.maximum(np.einsum("pk,pk->p", diff, diff), params.min_distance**2)
-    push = (2.0 * params.k_q * params.apf_c / r2**2)[:, None] * diff  # on i; -push on j
+    mag = 2.0 * params.k_q * params.apf_c / r2**2
+    if params.apf_taper > 0:
+        mag = mag * range_taper(params, np.sqrt(r2), params.detection_range)
+    push = mag[:, None] * diff  # on i; -push on j
     u = np.zeros_like(p)
     np.add.at(u, i, push)
     np.add.at(u, j, -push)
@@ -306,7 +326,7 @@ def apf_term(
 
 def apf_directed(
     params: ControllerParams, p: FloatArray, i: IntArray, j: IntArray, q: FloatArray | None = None,
-    c: FloatArray | None = None,
+    c: FloatArray | None = None, ranges: FloatArray | None = None,
 ) -> FloatArray:
     """The APF push on robot i from body j for directed pairs "i senses j", (N, 2).
 
@@ -317,8 +337,11 @@ def apf_directed(
     diff = p[i] - q[j]  # (P, 2)
     r2 = np.maximum(np.einsum("pk,pk->p", diff, diff), params.min_distance**2)
     c_i = params.apf_c if c is None else c[i]
+    mag = 2.0 * params.k_q * c_i / r2**2
+    if ranges is not None:
+        mag = mag * range_taper(params, np.sqrt(r2), ranges[i])
     u = np.zeros_like(p)
-    np.add.at(u, i, (2.0 * params.k_q * c_i / r2**2)[:, None] * diff)
+    np.add.at(u, i, mag[:, None] * diff)
     return u
 
 
@@ -373,7 +396,8 @@ def boundary_image_push(
         normal = grad[:, m] / np.maximum(np.linalg.norm(grad[:, m], axis=1, keepdims=True), 1e-12)
         r = np.maximum(2.0 * gap, params.min_distance)  # distance to the image
         near = (gap > 0) & (r <= ranges)
-        push[near] -= (2.0 * params.k_q * c[near] / r[near] ** 3)[:, None] * normal[near]
+        mag = 2.0 * params.k_q * c[near] / r[near] ** 3 * range_taper(params, r[near], ranges[near])
+        push[near] -= mag[:, None] * normal[near]
     return push
 
 
@@ -566,7 +590,7 @@ def step(
         di = np.concatenate([ui[mi], uj[mj]])  # directed "di senses dj"
         dj = np.concatenate([uj[mi], ui[mj]])
         c = params.apf_c * (ranges / params.detection_range) ** 3 if params.apf_scales_with_range else None
-        apf = apf_directed(params, p, di, dj, c=c)
+        apf = apf_directed(params, p, di, dj, c=c, ranges=ranges)
         either = mi | mj
         out_pairs = (idx[ui[either]], idx[uj[either]])
         if params.boundary_images:

@@ -213,3 +213,18 @@ def test_velocity_apf_never_holds_a_robot_outside_its_region():
     assert np.einsum("k,k->", v_ic[0], shape[0]) >= 0
     assert np.linalg.norm(shape[0] + v_ic[0]) <= params.shape_speed_max + 1e-12
     assert np.linalg.norm(v_ic, axis=1).max() <= params.apf_speed_max + 1e-12
+
+
+def test_apf_taper_fades_the_push_to_zero_at_the_range_and_leaves_the_near_field():
+    tapered = replace(PARAMS, apf_taper=0.2, network=False)
+    d = PARAMS.detection_range
+    r = np.array([0.5 * d, 0.8 * d, 0.9 * d, 0.999 * d, d])
+    f = ctl.range_taper(tapered, r, d)
+    np.testing.assert_array_equal(f[:2], 1.0)  # inside (1 - 0.2) d: eq. (9) unchanged
+    assert 0.0 < f[3] < f[2] < 1.0 and f[4] == 0.0  # smooth fade to zero at d, no jump
+    np.testing.assert_array_equal(ctl.range_taper(PARAMS, r, d), 1.0)  # apf_taper = 0: eq. (9)
+    # a pair at 0.9 d: the push is eq. (12)'s, times the factor
+    p = [[0.0, 0.0], [0.9 * d, 0.0]]
+    plain, _ = _step(replace(PARAMS, network=False), _obs(p, np.zeros((2, 2))))
+    faded, _ = _step(tapered, _obs(p, np.zeros((2, 2))))
+    np.testing.assert_allclose(faded.u, plain.u * f[2], rtol=1e-12)

@@ -1,0 +1,3 @@
+robots: {count: 4}
+controller:
+  apf_taper: 1.5
