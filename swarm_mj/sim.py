@@ -269,8 +269,17 @@ class Simulation:
         pl, vl, gl = p[live], v[live], self.group[live]
         radius = self.scenario.robots.radius
         metric_range = max(self.params.detection_range, 4.0 * radius)
-        i, j = neighbor_pairs(pl, metric_range)
-        min_distance = float(np.min(np.linalg.norm(pl[i] - pl[j], axis=1))) if len(i) else metric_range
+        sensed = out.ranges[live] if out.ranges is not None else np.zeros(0)
+        if len(sensed) and float(sensed.min()) >= metric_range:
+            # the controller's pairs hold every pair within metric_range (each robot senses at
+            # least that far), so the minimum over them, capped at metric_range, is the same
+            i, j = out.pairs
+            q = p
+        else:
+            i, j = neighbor_pairs(pl, metric_range)
+            q = pl
+        closest = float(np.min(np.linalg.norm(q[i] - q[j], axis=1))) if len(i) else metric_range
+        min_distance = min(closest, metric_range)
         f_err = out.f_hat[live] - self.plant.f(vl)
         robots = self.scenario.robots
         force = robots.mass * out.u[live]  # what the motors are asked for, N
@@ -278,8 +287,9 @@ class Simulation:
         inside = np.zeros(len(pl), dtype=bool)
         violation = np.zeros(len(pl))
         rho = np.zeros(len(pl))
-        for g in np.unique(gl):
-            mine = gl == g
+        one_group = len(shapes) == 1
+        for g in ([0] if one_group else np.unique(gl)):
+            mine = slice(None) if one_group else gl == g
             rel = pl[mine] - refs[g][None, :]
             inside[mine] = regions.inside(shapes[g], rel, INSIDE_TOLERANCE)
             violation[mine] = regions.violation(shapes[g], rel)
@@ -288,7 +298,10 @@ class Simulation:
 
         # One formation per region: a merged set of groups counts once.
         label = np.asarray(self.formations.formation_of_group())
-        formations = np.unique(label[gl]) if len(gl) else np.zeros(0, dtype=np.int64)
+        if not len(gl):
+            formations = np.zeros(0, dtype=np.int64)
+        else:
+            formations = label[:1] if one_group else np.unique(label[gl])
         area = sum(shapes[f].area for f in formations)
         density = float(np.count_nonzero(inside) / area) if area > 0 else float("nan")
         merge_start = self.formations.merge_start
