@@ -104,3 +104,26 @@ def test_harder_contacts_penetrate_less_and_friction_changes_the_model(head_on_t
     geom = rough.model.geom("robot0/body")
     assert geom.condim[0] == 3 and geom.friction[0] == 0.8
     assert Simulation(parse_scenario(head_on_text, "plain.yaml")).model.geom("robot0/body").condim[0] == 1
+
+
+@pytest.mark.parametrize("range_mode", ["fixed", "adaptive"])
+def test_min_distance_metric_is_the_closest_pair_capped_at_its_range(range_mode):
+    # the metric may come from the controller's neighbour pairs or its own search; either way it is
+    # the true closest distance between live robots, capped at max(detection_range, 4 radius)
+    sc = parse_scenario(f"""
+robots: {{count: 16, radius: 0.2}}
+initial: {{size: [8.0, 8.0], speed_max: 1.0, min_separation: 1.0}}
+reference: {{velocity: [1.0, 0.0]}}
+regions: [{{start: 0.0, shape: circle, radius: 2.0}}]
+controller: {{range_mode: {range_mode}}}
+simulation: {{duration: 1.5}}
+""", "dense.yaml")
+    result = Simulation(sc, dynamics="ideal").run()
+    cap = max(sc.controller.detection_range, 4.0 * sc.robots.radius)
+    below = 0
+    for k in range(0, len(result.times), 7):
+        p = result.positions[k]
+        d = np.linalg.norm(p[:, None] - p[None], axis=2) + np.diag(np.full(len(p), np.inf))
+        assert result.metrics["min_distance"][k] == pytest.approx(min(float(d.min()), cap), rel=1e-12)
+        below += float(d.min()) < cap
+    assert below > 0  # some pairs were within the range, so the minimum was really searched
