@@ -20,6 +20,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from swarm_mj.arrays import temporary_sibling
 from swarm_mj.config import ScenarioError, parse_scenario
 from swarm_mj.expectations import METRICS
 
@@ -105,6 +106,11 @@ def columns(grid_keys: Sequence[str], expect: Sequence[str]) -> list[str]:
 
 
 def _done_keys(path: Path, header: list[str], n_keys: int) -> set[tuple[str, ...]]:
+    """Keys of the complete rows already in ``path``.
+
+    An interrupted run (its worker was signalled) is not done: its row is dropped from the file
+    (rewritten atomically) so that the resumed sweep's row replaces it.
+    """
     if not path.exists() or path.stat().st_size == 0:
         return set()
     with open(path, newline="") as fh:
@@ -112,10 +118,15 @@ def _done_keys(path: Path, header: list[str], n_keys: int) -> set[tuple[str, ...
         existing = next(reader, None)
         if existing != header:
             raise ScenarioError(f"{path}: holds another sweep (its columns differ); use another --out")
-        status = header.index("status")
-        # an interrupted run (its worker was signalled) is not done: a resumed sweep runs it again
-        return {tuple(row[:n_keys]) for row in reader
-                if len(row) == len(header) and row[status] != "interrupted"}
+        rows = [row for row in reader if len(row) == len(header)]
+    status = header.index("status")
+    kept = [row for row in rows if row[status] != "interrupted"]
+    if len(kept) < len(rows):
+        tmp = temporary_sibling(path)
+        with open(tmp, "w", newline="") as fh:
+            csv.writer(fh).writerows([header, *kept])
+        os.replace(tmp, path)
+    return {tuple(row[:n_keys]) for row in kept}
 
 
 def _cell(value: Any) -> str:

@@ -83,4 +83,6 @@ def test_an_interrupted_row_is_run_again_on_resume(tmp_path):
         writer.writeheader()
         writer.writerows(rows)
     assert sweep(TEXT, "t.yaml", {}, [0, 1], ["ideal"], out, workers=1) == (1, 0, 1)
-    assert _rows(out)[-1]["seed"] == rows[0]["seed"] and _rows(out)[-1]["status"] == "completed"
+    after = _rows(out)
+    assert sorted(r["seed"] for r in after) == ["0", "1"]  # the interrupted row was replaced
+    assert all(r["status"] == "completed" for r in after)
