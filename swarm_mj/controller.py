@@ -338,7 +338,7 @@ def apf_directed(
     r2 = np.maximum(np.einsum("pk,pk->p", diff, diff), params.min_distance**2)
     c_i = params.apf_c if c is None else c[i]
     mag = 2.0 * params.k_q * c_i / r2**2
-    if ranges is not None:
+    if ranges is not None and params.apf_taper > 0:
         mag = mag * range_taper(params, np.sqrt(r2), ranges[i])
     u = np.zeros_like(p)
     np.add.at(u, i, mag[:, None] * diff)
@@ -396,7 +396,9 @@ def boundary_image_push(
         normal = grad[:, m] / np.maximum(np.linalg.norm(grad[:, m], axis=1, keepdims=True), 1e-12)
         r = np.maximum(2.0 * gap, params.min_distance)  # distance to the image
         near = (gap > 0) & (r <= ranges)
-        mag = 2.0 * params.k_q * c[near] / r[near] ** 3 * range_taper(params, r[near], ranges[near])
+        mag = 2.0 * params.k_q * c[near] / r[near] ** 3
+        if params.apf_taper > 0:
+            mag = mag * range_taper(params, r[near], ranges[near])
         push[near] -= mag[:, None] * normal[near]
     return push
 
