@@ -29,6 +29,7 @@ rows with ``log_time``, and none of it can be seeded or switched off from the SD
 
 from __future__ import annotations
 
+import inspect
 import os
 import uuid
 from collections.abc import Callable
@@ -75,6 +76,9 @@ REGION_LINE_RADIUS = 0.05  # m
 ARROW_RADIUS = 0.03  # m
 REFERENCE_RADIUS = 0.3  # m
 
+# Whether this rerun-sdk's blueprint can open the viewer paused (see time_panel).
+TIME_PANEL_HAS_PLAY_STATE = "play_state" in inspect.signature(rrb.TimePanel).parameters
+
 class EntityPaths(NamedTuple):
     """Where one run's data goes. A comparison puts each run under ``world/<label>/...``."""
 
@@ -118,6 +122,18 @@ def recording_id(name: str, seed: int, dynamics: str) -> str:
     return str(uuid.uuid5(_RECORDING_NAMESPACE, f"{name}\x1f{seed}\x1f{dynamics}"))
 
 
+def time_panel() -> rrb.TimePanel:
+    """The time panel on :data:`TIMELINE`, paused at the start where this rerun's blueprint can say so.
+
+    rerun-sdk 0.41-0.45 store the play state in the blueprint (``play_state``); 0.46 moved it out of
+    the blueprint (its ``TimePanel`` takes ``state=`` for the panel's own expanded/collapsed state),
+    so there the viewer's own default applies.
+    """
+    if TIME_PANEL_HAS_PLAY_STATE:
+        return rrb.TimePanel(timeline=TIMELINE, play_state="paused")
+    return rrb.TimePanel(timeline=TIMELINE)
+
+
 def blueprint() -> rrb.Blueprint:
     """The viewer layout: the 2-D world beside the metrics, with the run's texts under them; paused."""
     return rrb.Blueprint(
@@ -134,7 +150,7 @@ def blueprint() -> rrb.Blueprint:
             ),
             column_shares=[3, 2],
         ),
-        rrb.TimePanel(timeline=TIMELINE, play_state="paused"),
+        time_panel(),
     )
 
 
@@ -343,7 +359,7 @@ def comparison_blueprint(labels: list[str]) -> rrb.Blueprint:
             rrb.TimeSeriesView(name="metrics", origin=METRICS, contents=f"{METRICS}/**"),
             row_shares=[3, 2],
         ),
-        rrb.TimePanel(timeline=TIMELINE, play_state="paused"),
+        time_panel(),
     )
 
 

@@ -17,6 +17,7 @@ from swarm_mj import parse_scenario
 from swarm_mj.expectations import METRICS
 from swarm_mj.record import (
     APPLICATION_ID,
+    TIME_PANEL_HAS_PLAY_STATE,
     BOUNDARY_POINTS,
     EVENTS,
     METADATA,
@@ -230,13 +231,18 @@ def test_inactive_robots_are_grey(result: RunResult, tmp_path: Path) -> None:
     assert colours[1][1:] == colours[0][1:]
 
 
-def test_blueprint_shows_world_and_metrics_paused(rrd: Path) -> None:
+def test_blueprint_shows_world_and_metrics_paused_where_rerun_allows(rrd: Path) -> None:
     reader = RrdReader(rrd)
-    origins, paused = set(), False
+    origins, paused, timelines = set(), False, []
     for chunk in reader.stream(store=reader.blueprints()[0]):
         batch = chunk.to_record_batch()
         if "ViewBlueprint:space_origin" in batch.schema.names:
             origins.update(o[0] for o in batch.column("ViewBlueprint:space_origin").to_pylist())
-        paused |= chunk.entity_path == "/time_panel" and "TimePanelBlueprint:play_state" in batch.schema.names
+        if chunk.entity_path == "/time_panel":
+            paused |= "TimePanelBlueprint:play_state" in batch.schema.names
+            if "TimePanelBlueprint:timeline" in batch.schema.names:
+                timelines += [t[0] for t in batch.column("TimePanelBlueprint:timeline").to_pylist()]
     assert {"world", "metrics"} <= origins
-    assert paused
+    assert timelines == [TIMELINE]  # the panel opens on simulated time
+    # rerun-sdk 0.41-0.45 store "paused" in the blueprint; 0.46 has no such field.
+    assert paused == TIME_PANEL_HAS_PLAY_STATE
