@@ -17,7 +17,6 @@ from swarm_mj import parse_scenario
 from swarm_mj.expectations import METRICS
 from swarm_mj.record import (
     APPLICATION_ID,
-    TIME_PANEL_HAS_PLAY_STATE,
     BOUNDARY_POINTS,
     EVENTS,
     METADATA,
@@ -25,6 +24,7 @@ from swarm_mj.record import (
     REGION,
     ROBOTS,
     SCENARIO_TEXT,
+    TIME_PANEL_HAS_PLAY_STATE,
     TIMELINE,
     VELOCITIES,
     WALLS,
