@@ -11,6 +11,7 @@ from __future__ import annotations
 import dataclasses
 import difflib
 import math
+import re
 import types
 import typing
 from dataclasses import dataclass, field
@@ -21,6 +22,7 @@ import yaml
 
 from swarm_mj import regions
 from swarm_mj.controller import ControllerParams
+from swarm_mj.inputs import LIMITS, InputError, clip, decode_text, dotted, load_yaml, read_input, short
 from swarm_mj.plant import DISTURBANCE_MODELS, DYNAMICS_MODELS
 
 Dynamics = Literal["contact", "ideal"]
@@ -29,9 +31,11 @@ ShapeKind = Literal["circle", "ellipse", "ring"]
 FailureMode = Literal["vanish", "inert"]
 MergeTrigger = Literal["touch", "time"]
 DEFAULT_COLOR = (0.85, 0.25, 0.2)
+MAX_PANELS = 16  # panels of a figure (figure_times, --panel-times)
+MAX_TEXT = 200  # characters of a name or a check (they go into messages and tables)
 
 
-class ScenarioError(ValueError):
+class ScenarioError(InputError):
     """A scenario file or value is invalid; the message is one line meant for the user."""
 
 
@@ -347,17 +351,164 @@ class Scenario:
         return tuple(g for g, grp in enumerate(self.group_list()) for _ in range(grp.count))
 
 
+# --- allowed ranges ----------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Bound:
+    """The values a numeric field allows: lo <= x <= hi (or <, where open), finite unless inf_ok.
+
+    Every number in a scenario has one, so that no value, however large, can overflow what is
+    computed from it (areas, step counts) or run without end. The bounds are wide: they keep the
+    arithmetic finite and say what is physically meant, they do not tune anything.
+
+    Attributes:
+        lo: Smallest allowed value.
+        hi: Largest allowed value.
+        lo_open: lo itself is not allowed.
+        hi_open: hi itself is not allowed.
+        inf_ok: +inf is allowed too (it means "no bound").
+        unit: Unit for messages, with a leading space (" m").
+        allowed: Replaces the generated "must be ..." text when given.
+        limit: Name of a :data:`swarm_mj.inputs.LIMITS` entry that also caps the value (robots).
+    """
+
+    lo: float
+    hi: float
+    lo_open: bool = False
+    hi_open: bool = False
+    inf_ok: bool = False
+    unit: str = ""
+    allowed: str = ""
+    limit: str = ""
+
+    def problem(self, x: float) -> str | None:
+        """What is wrong with x ("must be ..."), or None when it is allowed."""
+        finite = not isinstance(x, float) or math.isfinite(x)
+        if self.inf_ok and x == math.inf:
+            return None
+        above = x >= self.lo if not self.lo_open else x > self.lo
+        below = x <= self.hi if not self.hi_open else x < self.hi
+        if finite and above and below:
+            if self.limit and LIMITS[self.limit].exceeded(x):
+                lim = LIMITS[self.limit]
+                return f"is more than the limit of {lim.value()} {lim.unit} (set {lim.env} to raise it)"
+            return None
+        if self.allowed:
+            return f"must be {self.allowed}"
+        no_bound = " (.inf for no bound)" if self.inf_ok else ""
+        positive = self.lo > 0 or (self.lo == 0 and self.lo_open)
+        if self.lo >= 0 and (not finite or x < 0 or (positive and x <= 0)):
+            if self.inf_ok:
+                return "must be > 0 (.inf for no bound)"
+            return "must be a positive finite number" if positive else "must be a finite number >= 0"
+        if not finite:
+            return "must be finite"
+        if not above:
+            return f"must be {'more than' if self.lo_open else 'at least'} {self.lo:g}{self.unit}"
+        if self.hi_open:
+            return f"must be in [{self.lo:g}, {self.hi:g}){self.unit}"
+        return f"must be at most {self.hi:g}{self.unit}{no_bound}"
+
+
+LENGTH = 1e6  # m: positions and sizes; beyond this float64 keeps no useful resolution at robot scale
+TIME = 1e12  # s: times; with timestep >= 1e-6 s step counts stay finite (the step limit is far lower)
+_any_length = Bound(-LENGTH, LENGTH, unit=" m")
+_size = Bound(0, LENGTH, unit=" m")
+_positive_length = Bound(0, LENGTH, lo_open=True, unit=" m")
+_time = Bound(0, TIME, unit=" s")
+_gain = Bound(0, 1e6)
+_positive = Bound(0, 1e6, lo_open=True)
+DEFAULT_BOUND = Bound(-1e6, 1e6)
+"""A numeric field that the table below does not list: finite and |x| <= 1e6 (a test lists every
+field, so this is only a safety net for a field added since)."""
+
+_SPEED = Bound(-1e6, 1e6, unit=" m/s")
+BOUNDS: dict[type, dict[str, Bound]] = {
+    RobotsConfig: {
+        "count": Bound(0, math.inf, lo_open=True, limit="robots"),
+        "radius": Bound(1e-3, 1e3, unit=" m"),
+        "mass": Bound(1e-6, 1e6, unit=" kg"),
+        "force_limit": Bound(1e-6, 1e9, unit=" N"),
+    },
+    InitialConfig: {
+        "center": _any_length,
+        "size": _positive_length,
+        "speed_max": Bound(0, 1e6, unit=" m/s"),
+        "min_separation": _size,
+    },
+    ReferenceConfig: {
+        "position": _any_length, "velocity": _SPEED, "acceleration": Bound(-1e6, 1e6, unit=" m/s^2"),
+    },
+    RegionConfig: {
+        "start": _time, "radius": _size, "radii": _size, "angle": Bound(-360, 360, unit=" degrees"),
+        "inner": _size, "outer": _size, "blend": _time,
+    },
+    WallConfig: {"center": _any_length, "size": _size},
+    ModelChoice: {"params": DEFAULT_BOUND},
+    ContactConfig: {"friction": Bound(0, 1e3), "solref": Bound(-1e6, 1e6), "solimp": Bound(-1e6, 1e6)},
+    SimulationConfig: {
+        "timestep": Bound(1e-6, 1.0, unit=" s"),
+        "control_period": Bound(1e-6, 1e3, unit=" s"),
+        "duration": Bound(0, TIME, lo_open=True, unit=" s"),
+        "speed_limit": Bound(0, 1e9, lo_open=True, unit=" m/s"),
+    },
+    GroupConfig: {
+        "count": Bound(0, math.inf, lo_open=True, limit="robots"),
+        "color": Bound(0, 1, allowed="in [0, 1]"),
+    },
+    FailEvent: {
+        "time": _time,
+        "robots": Bound(-math.inf, math.inf),  # indices: checked against robots.count below
+        "fraction": Bound(0, 1, allowed="in (0, 1]"),
+        "damping": Bound(0, 1e6, unit=" 1/s"),
+    },
+    MergeEvent: {
+        "time": _time,
+        "radius": Bound(0, LENGTH, allowed="> 0 (or 0 for the groups' total area), at most 1e+06 m"),
+        "velocity": _SPEED,
+        "blend": _time,
+    },
+    Scenario: {"seed": Bound(0, 2**63 - 1, allowed="an integer in [0, 2**63 - 1]"), "figure_times": _time},
+    ControllerParams: {
+        "k_g": _gain, "k_v": _gain, "beta": _gain, "k_q": _gain, "gamma": _gain, "k_F": _gain,
+        "apf_c": _gain,
+        "detection_range": _positive_length,
+        "range_factor": Bound(0, 1e3, lo_open=True),
+        "sensing_horizon": _positive_length,
+        "range_min": _positive_length,
+        "range_time_constant": Bound(0, TIME, lo_open=True, unit=" s"),
+        "apf_accel_max": Bound(0, 1e6, lo_open=True, inf_ok=True, unit=" m/s^2"),
+        "obstacle_range": _positive_length,
+        "shape_speed_max": Bound(0, 1e6, lo_open=True, inf_ok=True, unit=" m/s"),
+        "apf_taper": Bound(0, 1, hi_open=True, allowed="in [0, 1) (a fraction of the detection range)"),
+        "apf_speed_gain": Bound(0, 1e6, lo_open=True, unit=" s"),
+        "apf_speed_max": Bound(0, 1e6, lo_open=True, unit=" m/s"),
+        "shape_accel_max": Bound(0, 1e6, lo_open=True, inf_ok=True, unit=" m/s^2"),
+        "min_distance": Bound(1e-6, LENGTH, unit=" m"),
+        "rbf_neighbor_levels": _SPEED,
+        "rbf_tracking_levels": _SPEED,
+        "rbf_width": Bound(1e-6, 1e6, unit=" m/s"),
+    },
+}
+"""The allowed range of every numeric field, by class and field name (a tuple's elements and a
+mapping's values share their field's bound). A field may instead state its own with
+``dataclasses.field(metadata={"bound": Bound(...)})``, which takes precedence."""
+
+
+def field_bound(cls: type, f: dataclasses.Field[Any]) -> Bound | None:
+    """The stated bound of a numeric field: its metadata's, else the table's; None if neither."""
+    return f.metadata.get("bound") or BOUNDS.get(cls, {}).get(f.name)
+
+
 # --- strict conversion --------------------------------------------------------------------------
 
 
 class _Located:
-    """Finds the line of a dotted key in the YAML text, for error messages."""
+    """Finds the line of a dotted key in the composed YAML, for error messages."""
 
-    def __init__(self, text: str) -> None:
-        try:
-            self._root: yaml.Node | None = yaml.compose(text, Loader=yaml.SafeLoader)
-        except yaml.YAMLError:
-            self._root = None
+    def __init__(self, root: yaml.Node | None) -> None:
+        self._root = root
 
     def line(self, path: tuple[str | int, ...]) -> int | None:
         node = self._root
@@ -379,21 +530,15 @@ class _Located:
         return line
 
 
-def _key_text(key: str) -> str:
-    """A key as it goes into a one-line message: odd keys (spaces, newlines, empty) are quoted."""
-    return key if key.isidentifier() else repr(key)
-
-
 class _Converter:
     def __init__(self, file: str, located: _Located) -> None:
         self.file = file
         self.located = located
 
     def fail(self, path: tuple[str | int, ...], message: str) -> ScenarioError:
-        dotted = ".".join(_key_text(p) if isinstance(p, str) else f"[{p}]" for p in path).replace(".[", "[")
         line = self.located.line(path) if path else None
         where = f"{self.file}:{line}" if line else self.file
-        key = f" {dotted}:" if dotted else ""
+        key = f" {dotted(path)}:" if path else ""
         return ScenarioError(f"{where}:{key} {message}")
 
     def convert(self, tp: Any, value: Any, path: tuple[str | int, ...]) -> Any:
@@ -407,40 +552,43 @@ class _Converter:
             allowed = typing.get_args(tp)
             if value not in allowed:
                 options = ", ".join(repr(a) for a in allowed)
-                return self._raise(path, f"{value!r} is not allowed; use one of {options}")
+                return self._raise(path, f"{short(value)} is not allowed; use one of {options}")
             return value
         if tp is bool:
             if not isinstance(value, bool):
-                return self._raise(path, f"{value!r} is not a boolean; use true or false")
+                return self._raise(path, f"{short(value)} is not a boolean; use true or false")
             return value
         if tp is int:
             if isinstance(value, bool) or not isinstance(value, int):
-                return self._raise(path, f"{value!r} is not an integer")
+                return self._raise(path, f"{short(value)} is not an integer")
             return value
         if tp is float:
             if isinstance(value, bool) or not isinstance(value, (int, float)):
-                return self._raise(path, f"{value!r} is not a number")
-            value = float(value)
+                return self._raise(path, f"{short(value)} is not a number{_float_hint(value)}")
+            try:
+                value = float(value)
+            except OverflowError:  # an integer of hundreds of digits
+                return self._raise(path, f"{short(value)} is too large for a number (at most about 1.8e308)")
             if math.isnan(value):
                 return self._raise(path, "NaN is not allowed; give a number")
             return value
         if tp is str:
             if not isinstance(value, str):
-                return self._raise(path, f"{value!r} is not a string")
+                return self._raise(path, f"{short(value)} is not a string")
             return value
         if origin is tuple:
             args = typing.get_args(tp)
             if not isinstance(value, list):
-                return self._raise(path, f"{value!r} is not a list")
+                return self._raise(path, f"{short(value)} is not a list")
             if len(args) == 2 and args[1] is Ellipsis:
                 return tuple(self.convert(args[0], v, (*path, i)) for i, v in enumerate(value))
             if len(value) != len(args):
-                return self._raise(path, f"{value!r} must be a list of {len(args)} values")
+                return self._raise(path, f"{short(value)} must be a list of {len(args)} values")
             pairs = enumerate(zip(args, value, strict=True))
             return tuple(self.convert(a, v, (*path, i)) for i, (a, v) in pairs)
         if origin is dict:
             if not isinstance(value, dict):
-                return self._raise(path, f"{value!r} is not a mapping")
+                return self._raise(path, f"{short(value)} is not a mapping")
             _, vt = typing.get_args(tp)
             return {str(k): self.convert(vt, v, (*path, str(k))) for k, v in value.items()}
         raise TypeError(f"unsupported field type {tp!r}")  # a bug in this module, not user input
@@ -453,7 +601,7 @@ class _Converter:
             value = {}
         if not isinstance(value, dict):
             kind = type(value).__name__
-            raise self.fail(path, f"expected a mapping of keys, got a {kind} ({value!r:.40})")
+            raise self.fail(path, f"expected a mapping of keys, got a {kind} ({short(value)})")
         hints = typing.get_type_hints(cls)
         names = [f.name for f in dataclasses.fields(cls) if f.init and f.name != "source"]
         kwargs = {}
@@ -466,46 +614,122 @@ class _Converter:
         return cls(**kwargs)
 
 
+_LOOKS_LIKE_FLOAT = re.compile(r"^([-+]?[0-9][0-9_]*)(\.[0-9_]*)?[eE]([-+]?)([0-9]+)$")
+
+
+def _float_hint(value: Any) -> str:
+    """YAML 1.1 reads 1e-3 and 1.0e3 as text (a float needs a dot and a signed exponent): say so."""
+    m = _LOOKS_LIKE_FLOAT.match(value) if isinstance(value, str) else None
+    if not m:
+        return ""
+    return f" (YAML reads it as text; write {m[1]}{m[2] or '.0'}e{m[3] or '+'}{m[4]})"
+
+
 def _require(cond: bool, conv: _Converter, path: tuple[str | int, ...], message: str) -> None:
     if not cond:
         raise conv.fail(path, message)
 
 
+def _check_bounds(obj: Any, conv: _Converter, path: tuple[str | int, ...]) -> None:
+    """Every number of a converted dataclass tree against its field's :class:`Bound`."""
+    cls = type(obj)
+    for f in dataclasses.fields(obj):
+        if not f.init or f.name == "source":
+            continue
+        value = getattr(obj, f.name)
+        at = (*path, f.name)
+        bound = field_bound(cls, f) or DEFAULT_BOUND
+        if dataclasses.is_dataclass(value):
+            _check_bounds(value, conv, at)
+        elif isinstance(value, tuple):
+            for k, x in enumerate(value):
+                if dataclasses.is_dataclass(x):
+                    _check_bounds(x, conv, (*at, k))
+                else:
+                    _check_number(x, bound, conv, (*at, k))
+        elif isinstance(value, dict):
+            for key, x in value.items():
+                _check_number(x, bound, conv, (*at, key))
+        else:
+            _check_number(value, bound, conv, at)
+
+
+def _check_number(x: Any, bound: Bound, conv: _Converter, path: tuple[str | int, ...]) -> None:
+    if isinstance(x, bool) or not isinstance(x, (int, float)):
+        return
+    problem = bound.problem(x)
+    if problem:
+        raise conv.fail(path, f"{short(x)} {problem}")
+
+
+def _check_limits(s: Scenario, conv: _Converter, where: tuple[str | int, ...] | None = None) -> None:
+    """What the scenario asks for against :data:`swarm_mj.inputs.LIMITS` (steps, centres, walls,
+    memory). ``where`` names the key to blame for the run's length (a flag such as --duration)."""
+    sim = s.simulation
+    length: tuple[str | int, ...] = ("simulation", "duration") if where is None else where
+    steps = sim.duration / sim.timestep
+    if LIMITS["steps"].exceeded(steps):
+        raise conv.fail(length, LIMITS["steps"].refusal(
+            f"{sim.duration:g} s at timestep {sim.timestep:g} s is {steps:.3g} physics steps"))
+    nb, tr = len(s.controller.rbf_neighbor_levels), len(s.controller.rbf_tracking_levels)
+    centres = nb * nb * tr * tr
+    if LIMITS["rbf_centres"].exceeded(centres):
+        key = "rbf_neighbor_levels" if nb >= tr else "rbf_tracking_levels"
+        raise conv.fail(("controller", key), LIMITS["rbf_centres"].refusal(
+            f"{nb} neighbour and {tr} tracking levels make {nb}^2 x {tr}^2 = {centres} RBF centres"))
+    if LIMITS["walls"].exceeded(len(s.walls)):
+        raise conv.fail(("walls",), LIMITS["walls"].refusal(f"{len(s.walls)} walls"))
+    parts = estimate_memory(s)
+    total = sum(parts.values())
+    if LIMITS["memory_mb"].exceeded(total / 1e6):
+        blame = {"recorded samples": length,
+                 "RBF network": ("controller", "rbf_tracking_levels"),
+                 "neighbour pairs": ("controller", "detection_range")}
+        biggest = max(parts, key=lambda k: parts[k])
+        detail = ", ".join(f"{name} {size / 1e6:.0f} MB" for name, size in parts.items())
+        raise conv.fail(blame[biggest], LIMITS["memory_mb"].refusal(
+            f"the run needs about {total / 1e6:.0f} MB ({detail}; {s.robots.count} robots)"))
+
+
+def estimate_memory(s: Scenario) -> dict[str, float]:
+    """Bytes a run of the scenario needs at its peak, by part (measured, rounded up; see README).
+
+    - Recorded samples: every control step keeps positions, velocities, ranges and flags of every
+      robot and about 25 metrics; 80 bytes per robot and 2 kB per sample (lists, then arrays).
+    - RBF network: weights (N, n, 2) and features (N, n) with their temporaries; 40 bytes per
+      robot and centre.
+    - Neighbour pairs: at most every robot within reach of another, at the densest packing of
+      discs of the robots' radius (2 sqrt(3) r^2 per robot); about 100 bytes per pair.
+    """
+    n = s.robots.count
+    sim, c = s.simulation, s.controller
+    samples = math.floor(sim.duration / sim.control_period) + 1
+    groups = max(1, len(s.groups))
+    centres = len(c.rbf_neighbor_levels) ** 2 * len(c.rbf_tracking_levels) ** 2
+    reach = max(c.detection_range, c.obstacle_range,
+                c.sensing_horizon if c.range_mode == "adaptive" else 0.0)
+    per_robot = math.pi * reach**2 / (2.0 * math.sqrt(3.0) * s.robots.radius**2)
+    pairs = n * min(n, per_robot)
+    return {
+        "recorded samples": samples * (80.0 * n + 400.0 * groups + 2000.0),
+        "RBF network": 40.0 * n * centres + 200.0 * centres,
+        "neighbour pairs": 100.0 * pairs,
+    }
+
+
 def _validate(s: Scenario, conv: _Converter) -> None:
     """Range and consistency checks that types alone cannot express."""
-    positive = [
-        (("robots", "count"), s.robots.count),
-        (("robots", "radius"), s.robots.radius),
-        (("robots", "mass"), s.robots.mass),
-        (("robots", "force_limit"), s.robots.force_limit),
-        (("simulation", "timestep"), s.simulation.timestep),
-        (("simulation", "control_period"), s.simulation.control_period),
-        (("simulation", "duration"), s.simulation.duration),
-        (("simulation", "speed_limit"), s.simulation.speed_limit),
-        (("controller", "detection_range"), s.controller.detection_range),
-        (("controller", "rbf_width"), s.controller.rbf_width),
-        (("controller", "min_distance"), s.controller.min_distance),
-        (("controller", "range_factor"), s.controller.range_factor),
-        (("controller", "sensing_horizon"), s.controller.sensing_horizon),
-        (("controller", "range_min"), s.controller.range_min),
-        (("controller", "range_time_constant"), s.controller.range_time_constant),
-        (("controller", "obstacle_range"), s.controller.obstacle_range),
-        (("controller", "apf_speed_gain"), s.controller.apf_speed_gain),
-        (("controller", "apf_speed_max"), s.controller.apf_speed_max),
-    ]
-    for path, value in positive:
-        _require(value > 0 and math.isfinite(value), conv, path,
-                 f"{value!r} must be a positive finite number")
-    _require(s.controller.shape_speed_max > 0, conv, ("controller", "shape_speed_max"),
-             f"{s.controller.shape_speed_max!r} must be > 0 (.inf for no bound)")
-    _require(s.controller.shape_accel_max > 0, conv, ("controller", "shape_accel_max"),
-             f"{s.controller.shape_accel_max!r} must be > 0 (.inf for no bound)")
-    for name in ("k_g", "k_v", "beta", "k_q", "gamma", "k_F", "apf_c"):
-        value = getattr(s.controller, name)
-        _require(value >= 0 and math.isfinite(value), conv, ("controller", name),
-                 f"{value!r} must be a finite number >= 0")
-    _require(0.0 <= s.controller.apf_taper < 1.0, conv, ("controller", "apf_taper"),
-             f"{s.controller.apf_taper!r} must be in [0, 1) (a fraction of the detection range)")
+    _check_bounds(s, conv, ())
+    texts = [(("name",), s.name), *((("expect", k), e) for k, e in enumerate(s.expect)),
+             *((("groups", k, "name"), g.name) for k, g in enumerate(s.groups))]
+    for at, text in texts:
+        _require(len(text) <= MAX_TEXT, conv, at,
+                 f"{short(text)} is {len(text)} characters; at most {MAX_TEXT}")
+    _require(len(s.figure_times) <= MAX_PANELS, conv, ("figure_times",),
+             f"{len(s.figure_times)} times; a figure has at most {MAX_PANELS} panels")
+    for k, t in enumerate(s.figure_times):
+        _require(t <= s.simulation.duration, conv, ("figure_times", k),
+                 f"{t!r} is after the end of the run (simulation.duration {s.simulation.duration!r})")
     _require(len(s.controller.rbf_neighbor_levels) > 0, conv, ("controller", "rbf_neighbor_levels"),
              "needs at least one level")
     _require(len(s.controller.rbf_tracking_levels) > 0, conv, ("controller", "rbf_tracking_levels"),
@@ -519,8 +743,6 @@ def _validate(s: Scenario, conv: _Converter) -> None:
     _require(abs(ratio - round(ratio)) < 1e-6, conv, ("simulation", "control_period"),
              f"{sim.control_period!r} must be a whole multiple of timestep ({sim.timestep!r})")
     con = s.contact
-    _require(con.friction >= 0 and math.isfinite(con.friction), conv, ("contact", "friction"),
-             f"{con.friction!r} must be a finite number >= 0")
     _require(con.solref[0] >= 2 * sim.timestep and con.solref[1] > 0, conv, ("contact", "solref"),
              f"{list(con.solref)!r} must be [timeconst >= 2 x timestep ({2 * sim.timestep:g} s), "
              "dampratio > 0]")
@@ -538,9 +760,6 @@ def _validate(s: Scenario, conv: _Converter) -> None:
             _require(bool(g.name), conv, ("groups", k), "a group needs a name")
             _require(g.name not in seen, conv, ("groups", k, "name"), f"{g.name!r} is used twice")
             seen.add(g.name)
-            _require(g.count > 0, conv, ("groups", k, "count"), f"{g.count!r} must be > 0")
-            for c, x in enumerate(g.color):
-                _require(0.0 <= x <= 1.0, conv, ("groups", k, "color", c), f"{x!r} must be in [0, 1]")
             _validate_group(s, g, ("groups", k), conv)
     else:
         _validate_group(s, s.group_list()[0], (), conv)
@@ -562,12 +781,11 @@ def _validate(s: Scenario, conv: _Converter) -> None:
     for part, registry in models:
         choice: ModelChoice = getattr(s.plant, part)
         _require(choice.model in registry, conv, ("plant", part, "model"),
-                 f"{choice.model!r} is unknown; use one of {', '.join(sorted(registry))}")
+                 f"{short(choice.model)} is unknown; use one of {', '.join(sorted(registry))}")
         defaults = registry[choice.model][1]
-        for key, val in choice.params.items():
+        for key in choice.params:
             _require(key in defaults, conv, ("plant", part, "params", key),
                      f"unknown parameter of {choice.model!r}; allowed: {', '.join(defaults) or 'none'}")
-            _require(math.isfinite(val), conv, ("plant", part, "params", key), f"{val!r} must be finite")
 
     # Walls must not overlap a start area (robots would start inside them).
     for k, w in enumerate(s.walls):
@@ -587,26 +805,15 @@ def _validate(s: Scenario, conv: _Converter) -> None:
             check = parse_expectation(text)
         except ValueError as err:
             raise conv.fail(("expect", k), str(err)) from None
+        _require(math.isfinite(check.value), conv, ("expect", k), f"{text!r}: the threshold must be finite")
         _require(check.time is None or check.time <= sim.duration + 1e-9, conv, ("expect", k),
                  f"{text!r}: t={check.time} is after the end of the run ({sim.duration} s)")
+    _check_limits(s, conv)
 
 
 def _validate_group(s: Scenario, g: GroupConfig, base: tuple[str | int, ...], conv: _Converter) -> None:
     """Initial state, reference and region schedule of one group (base: its path prefix)."""
     sim = s.simulation
-    for name in ("speed_max", "min_separation"):
-        value = getattr(g.initial, name)
-        _require(value >= 0 and math.isfinite(value), conv, (*base, "initial", name),
-                 f"{value!r} must be a finite number >= 0")
-    for k, v in enumerate(g.initial.size):
-        _require(v > 0 and math.isfinite(v), conv, (*base, "initial", "size", k), f"{v!r} must be positive")
-    for section, obj in (("initial", g.initial), ("reference", g.reference)):
-        for f in dataclasses.fields(obj):
-            val = getattr(obj, f.name)
-            if isinstance(val, tuple):
-                for k, x in enumerate(val):
-                    _require(math.isfinite(x), conv, (*base, section, f.name, k), f"{x!r} must be finite")
-
     _require(len(g.regions) > 0, conv, (*base, "regions"), "needs at least one region")
     _require(g.regions[0].start == 0.0, conv, (*base, "regions", 0, "start"),
              f"{g.regions[0].start!r}: the first region must start at 0")
@@ -617,7 +824,6 @@ def _validate_group(s: Scenario, g: GroupConfig, base: tuple[str | int, ...], co
             _require(r.start >= prev.start + prev.blend, conv, (*at, "start"),
                      f"{r.start!r} must not be before the previous region's start + blend "
                      f"({prev.start + prev.blend!r})")
-        _require(r.blend >= 0, conv, (*at, "blend"), f"{r.blend!r} must be >= 0")
         _require(r.start <= sim.duration, conv, (*at, "start"),
                  f"{r.start!r} is after the end of the run (simulation.duration {sim.duration!r})")
         if r.shape == "circle":
@@ -654,56 +860,55 @@ def _validate_events(s: Scenario, conv: _Converter) -> None:
                 _require(0 <= r < s.robots.count, conv, (*at, "robots", j),
                          f"{r!r} is not a robot index (0 to {s.robots.count - 1})")
             _require(fe.group == "" or fe.group in names, conv, (*at, "group"),
-                     f"{fe.group!r} is not a group; groups: {', '.join(names)}")
-            _require(fe.damping >= 0 and math.isfinite(fe.damping), conv, (*at, "damping"),
-                     f"{fe.damping!r} must be a finite number >= 0")
+                     f"{short(fe.group)} is not a group; groups: {', '.join(names)}")
         else:
             me, at = ev.merge, (*base, "merge")
             assert me is not None
             _require(len(me.groups) >= 2, conv, (*at, "groups"), "name at least two groups")
             for j, gname in enumerate(me.groups):
                 _require(gname in names, conv, (*at, "groups", j),
-                         f"{gname!r} is not a group; groups: {', '.join(names)}")
+                         f"{short(gname)} is not a group; groups: {', '.join(names)}")
                 _require(gname not in merged, conv, (*at, "groups", j),
                          f"{gname!r} already merges in an earlier event")
                 merged.add(gname)
-            _require(me.radius >= 0 and math.isfinite(me.radius), conv, (*at, "radius"),
-                     f"{me.radius!r} must be > 0 (or 0 for the groups' total area)")
-            _require(me.blend >= 0 and math.isfinite(me.blend), conv, (*at, "blend"),
-                     f"{me.blend!r} must be a finite number >= 0")
             _require(0.0 <= me.time <= duration, conv, (*at, "time"),
                      f"{me.time!r} must be within the run (0 to {duration!r} s)")
-            for j, x in enumerate(me.velocity):
-                _require(math.isfinite(x), conv, (*at, "velocity", j), f"{x!r} must be finite")
 
 
 def _apply_override(doc: dict[str, Any], key: str, raw: str, file: str) -> None:
     """Set a dotted key (``controller.k_v``) of the parsed document to a YAML-parsed value."""
+    flag = f"--set {clip(key, 60)}"
     parts = key.split(".")
     if not all(parts):
-        raise ScenarioError(f"{file}: --set {key}={raw}: the key must be dotted names like controller.k_v")
+        raise ScenarioError(f"{file}: {flag}={clip(raw, 40)}: the key must be dotted names like "
+                            "controller.k_v")
     try:
-        value = yaml.safe_load(raw)
-    except yaml.YAMLError:
-        raise ScenarioError(f"{file}: --set {key}={raw}: the value is not valid YAML") from None
+        value, _ = load_yaml(raw, flag)
+    except InputError as err:
+        raise ScenarioError(f"{file}: {err}") from None
     node: Any = doc
-    for part in parts[:-1]:
+    for depth, part in enumerate(parts[:-1]):
         if isinstance(node, list):  # a list element by index: events.0.fail.mode
             if not part.isdigit() or int(part) >= len(node):
-                raise ScenarioError(f"{file}: --set {key}: {part} is not an index of the list "
+                raise ScenarioError(f"{file}: {flag}: {clip(part, 40)} is not an index of the list "
                                     f"(0 to {len(node) - 1})")
             node = node[int(part)]
-            continue
-        if not isinstance(node.get(part, {}), (dict, list)):
-            raise ScenarioError(f"{file}: --set {key}: {part} is not a section")
-        node = node.setdefault(part, {})
+        elif isinstance(node, dict):
+            if not isinstance(node.get(part, {}), (dict, list)):
+                raise ScenarioError(f"{file}: {flag}: {clip(part, 40)} is not a section")
+            node = node.setdefault(part, {})
+        else:
+            section = clip(".".join(parts[:depth]), 60)
+            raise ScenarioError(f"{file}: {flag}: {section} is a value, not a section")
     if isinstance(node, list):
         last = parts[-1]
         if not last.isdigit() or int(last) >= len(node):
-            raise ScenarioError(f"{file}: --set {key}: {last} is not an index of the list")
+            raise ScenarioError(f"{file}: {flag}: {clip(last, 40)} is not an index of the list")
         node[int(last)] = value
-    else:
+    elif isinstance(node, dict):
         node[parts[-1]] = value
+    else:
+        raise ScenarioError(f"{file}: {flag}: {clip('.'.join(parts[:-1]), 60)} is a value, not a section")
 
 
 def parse_scenario(
@@ -716,15 +921,15 @@ def parse_scenario(
         file: Its name, for messages.
         overrides: Dotted keys and YAML values applied before validation (``--set``).
     """
-    located = _Located(text)
-    conv = _Converter(file, located)
+    size = LIMITS["file_bytes"]
+    if size.exceeded(len(text)):
+        raise ScenarioError(f"{file}: {size.refusal(f'{len(text)} characters')}")
     try:
-        doc = yaml.safe_load(text)
-    except yaml.YAMLError as err:
-        mark = getattr(err, "problem_mark", None)
-        where = f"{file}:{mark.line + 1}" if mark else file
-        problem = getattr(err, "problem", None) or str(err).splitlines()[0]
-        raise ScenarioError(f"{where}: not valid YAML: {problem}") from None
+        doc, root = load_yaml(text, file)
+    except InputError as err:
+        raise ScenarioError(str(err)) from None
+    located = _Located(root)
+    conv = _Converter(file, located)
     if doc is None:
         raise ScenarioError(f"{file}: the file is empty; a scenario is a YAML mapping of sections")
     if not isinstance(doc, dict):
@@ -745,22 +950,46 @@ def parse_scenario(
 
 
 def load_scenario(path: str | Path, overrides: dict[str, str] | None = None) -> Scenario:
-    """Load a scenario from a YAML file. Raises :class:`ScenarioError` with a one-line message."""
-    path = Path(path)
-    if not path.exists():
-        raise ScenarioError(f"{path}: no such file")
-    if path.is_dir():
-        raise ScenarioError(f"{path}: is a directory, not a scenario file")
+    """Load a scenario from a YAML file. Raises :class:`ScenarioError` with a one-line message.
+
+    The file must be a regular file within ``SWARM_MJ_MAX_FILE_BYTES`` (a FIFO is refused, not
+    waited on) and UTF-8 text.
+    """
     try:
-        raw = path.read_bytes()
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError:
-        raise ScenarioError(f"{path}: not a text file (it is not valid UTF-8)") from None
-    except OSError as err:
-        raise ScenarioError(f"{path}: cannot be read: {err.strerror}") from None
-    if "\x00" in text:
-        raise ScenarioError(f"{path}: not a text file (it holds NUL bytes)")
+        text = decode_text(read_input(path, LIMITS["file_bytes"], "scenario file"), path)
+    except InputError as err:
+        raise ScenarioError(str(err)) from None
     return parse_scenario(text, str(path), overrides)
+
+
+def check_run(scenario: Scenario, seed: int | None = None, duration: float | None = None,
+              flags: tuple[str, str] = ("seed", "simulation.duration")) -> None:
+    """Check a seed and a duration that replace the scenario's (``--seed``, ``--duration``).
+
+    Args:
+        scenario: A validated scenario.
+        seed: The replacing seed, or None.
+        duration: The replacing duration, s, or None.
+        flags: How the two are named in messages.
+
+    Raises:
+        ScenarioError: Naming the flag, the value and what is allowed (or the limit it breaks).
+    """
+    seed_flag, duration_flag = flags
+    if seed is not None:
+        problem = BOUNDS[Scenario]["seed"].problem(seed) if isinstance(seed, int) else "must be an integer"
+        if problem:
+            raise ScenarioError(f"{seed_flag}: {short(seed)} {problem}")
+    if duration is not None:
+        bound = BOUNDS[SimulationConfig]["duration"]
+        if isinstance(duration, bool) or not isinstance(duration, (int, float)):
+            raise ScenarioError(f"{duration_flag}: {short(duration)} is not a number of seconds")
+        problem = bound.problem(float(duration))
+        if problem:
+            raise ScenarioError(f"{duration_flag}: {short(duration)} {problem}")
+        longer = dataclasses.replace(scenario, simulation=dataclasses.replace(
+            scenario.simulation, duration=float(duration)))
+        _check_limits(longer, _Converter(duration_flag, _Located(None)), ())
 
 
 SCENARIO_DIR = Path(__file__).resolve().parent.parent / "scenarios"
