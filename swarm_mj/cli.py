@@ -6,17 +6,30 @@ Exit codes: 0 success, 1 an expectation failed or the run diverged / was interru
 from __future__ import annotations
 
 import argparse
+import csv
 import json
+import math
 import os
+import re
 import signal
 import sys
 import traceback
-from collections.abc import Sequence
+import zipfile
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from types import FrameType
 from typing import TYPE_CHECKING
 
-from swarm_mj.config import SCENARIO_DIR, Scenario, ScenarioError, load_scenario, scenario_path
+from swarm_mj.config import (
+    MAX_PANELS,
+    SCENARIO_DIR,
+    Scenario,
+    ScenarioError,
+    check_run,
+    load_scenario,
+    scenario_path,
+)
+from swarm_mj.inputs import LIMITS, InputError, check_regular, clip
 
 if TYPE_CHECKING:
     from swarm_mj.sim import RunResult
@@ -46,16 +59,16 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--dynamics", choices=["contact", "ideal"],
                      help="contact: robots and walls touch; ideal: contacts disabled (default: the "
                      "scenario's simulation.dynamics)")
-    run.add_argument("--seed", type=int, help="seed of the initial state (default: the scenario's)")
+    run.add_argument("--seed", type=_seed, help="seed of the initial state (default: the scenario's)")
     run.add_argument("--seeds", type=_seed_list, metavar="LIST",
                      help="run several seeds, e.g. 0-9 or 0,4,7, and print one row per seed")
-    run.add_argument("--duration", type=float, help="simulated seconds (default: the scenario's)")
+    run.add_argument("--duration", type=_seconds, help="simulated seconds (default: the scenario's)")
     run.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", dest="overrides",
                      help="override a scenario value, e.g. --set controller.network=false (repeatable)")
     run.add_argument("--summary", type=Path, metavar="FILE", help="write a JSON summary here")
     run.add_argument("--rrd", type=Path, metavar="FILE.rrd",
                      help="write a rerun recording (headless); open it later with 'rerun FILE.rrd'")
-    run.add_argument("--record-every", type=int, default=1, metavar="K",
+    run.add_argument("--record-every", type=_positive_int, default=1, metavar="K",
                      help="record every K-th control step in the .rrd (default: 1, every step)")
     run.add_argument("--figure", type=Path, metavar="FILE.png",
                      help="draw a paper-style figure (4 panels; needs the 'plot' extra)")
@@ -96,7 +109,7 @@ def _parser() -> argparse.ArgumentParser:
                      help="override a scenario value (repeatable)")
     cmp.add_argument("--out", type=Path, default=Path("compare_out"), metavar="DIR",
                      help="output folder (default: compare_out)")
-    cmp.add_argument("--record-every", type=int, default=1, metavar="K",
+    cmp.add_argument("--record-every", type=_positive_int, default=1, metavar="K",
                      help="record every K-th control step in compare.rrd")
     cmp.add_argument("--quiet", action="store_true", help="no progress on stderr")
 
@@ -111,8 +124,8 @@ def _parser() -> argparse.ArgumentParser:
                     help="a parameter and its values, e.g. controller.k_v=1.0,1.3,2.0 (repeatable)")
     sw.add_argument("--dynamics", default="contact", metavar="LIST",
                     help="contact, ideal or contact,ideal (default: contact)")
-    sw.add_argument("--workers", type=int, default=os.cpu_count() or 1, metavar="N",
-                    help="worker processes (default: the number of CPUs)")
+    sw.add_argument("--workers", type=_workers, default=os.cpu_count() or 1, metavar="N",
+                    help=f"worker processes, 1 to {MAX_WORKERS} (default: the number of CPUs)")
     sw.add_argument("--ray", metavar="ADDRESS", nargs="?", const="local",
                     help="run as Ray tasks: on the cluster at ADDRESS (e.g. ray://head:10001 or "
                     "auto), or on a local Ray instance without an address (needs the 'ray' extra)")
@@ -127,10 +140,12 @@ def _parser() -> argparse.ArgumentParser:
                            description="Measure, per physics step and for each robot count, the bare "
                            "mj_step floor, the whole loop and its parts, and recording; print ratios to "
                            "the floor and write JSON with the machine and versions.")
-    bench.add_argument("--robots", type=_seed_list, default=[100, 1000], metavar="LIST",
+    bench.add_argument("--robots", type=_count_list, default=[100, 1000], metavar="LIST",
                        help="robot counts, e.g. 100,1000,10000 (default: 100,1000)")
-    bench.add_argument("--seconds", type=float, default=1.0, help="simulated seconds per measured run")
-    bench.add_argument("--repeats", type=int, default=3, help="repeats per size (medians are reported)")
+    bench.add_argument("--seconds", type=_bench_seconds, default=1.0,
+                       help=f"simulated seconds per measured run (at most {MAX_BENCH_SECONDS:g})")
+    bench.add_argument("--repeats", type=_repeats, default=3,
+                       help=f"repeats per size, 1 to {MAX_REPEATS} (medians are reported)")
     bench.add_argument("--out", type=Path, default=Path("bench.json"), metavar="FILE.json")
     bench.add_argument("--solvers", action="store_true",
                        help="instead: physics cost of CG and Newton in a jammed crowd (400 robots, "
@@ -143,24 +158,118 @@ def _parser() -> argparse.ArgumentParser:
     return p
 
 
+MAX_SEED = 2**63 - 1  # seeds are stored as int64 (npz, summaries)
+MAX_WORKERS = 256
+MAX_BENCH_SECONDS = 1000.0
+MAX_REPEATS = 100
+MAX_SIZES = 32  # robot counts in one bench
+SWEEP_COLUMNS = ("seed", "dynamics", "passed")  # what --summarize reads from every sweep CSV
+
+
+def _ranges(text: str, what: str, example: str) -> list[tuple[int, int]]:
+    """``0-9,12`` -> [(0, 9), (12, 12)], without building the list (``0-999999999`` is cheap)."""
+    ranges = []
+    for part in text.split(","):
+        m = re.fullmatch(r"\s*([0-9]{1,30})\s*(?:-\s*([0-9]{1,30})\s*)?", part)
+        if not m:
+            raise argparse.ArgumentTypeError(f"{clip(text, 60)!r} is not a {what} like {example}")
+        lo = int(m[1])
+        hi = int(m[2]) if m[2] is not None else lo
+        if hi < lo:
+            raise argparse.ArgumentTypeError(f"{clip(part.strip(), 60)!r}: the range runs backwards")
+        ranges.append((lo, hi))
+    return ranges
+
+
 def _seed_list(text: str) -> list[int]:
-    seeds: list[int] = []
+    ranges = _ranges(text, "seed list", "0-9 or 1,3,5")
+    if max(hi for _, hi in ranges) > MAX_SEED:
+        raise argparse.ArgumentTypeError(f"{clip(text, 60)!r}: seeds must be in [0, 2**63 - 1]")
+    total = sum(hi - lo + 1 for lo, hi in ranges)
+    runs = LIMITS["runs"]
+    if runs.exceeded(total):
+        raise argparse.ArgumentTypeError(runs.refusal(f"{clip(text, 60)!r} names {total} seeds"))
+    return [seed for lo, hi in ranges for seed in range(lo, hi + 1)]
+
+
+def _count_list(text: str) -> list[int]:
+    ranges = _ranges(text, "list of robot counts", "100,1000")
+    if any(lo != hi for lo, hi in ranges):
+        raise argparse.ArgumentTypeError(f"{clip(text, 60)!r}: give robot counts one by one, e.g. 100,1000")
+    if len(ranges) > MAX_SIZES:
+        raise argparse.ArgumentTypeError(f"{len(ranges)} robot counts; at most {MAX_SIZES}")
+    robots = LIMITS["robots"]
+    for n, _ in ranges:
+        if n < 1:
+            raise argparse.ArgumentTypeError(f"{n}: a robot count must be >= 1")
+        if robots.exceeded(n):
+            raise argparse.ArgumentTypeError(robots.refusal(f"{n} robots"))
+    return [n for n, _ in ranges]
+
+
+def _integer(text: str, lo: int, hi: int, what: str) -> int:
     try:
-        for part in text.split(","):
-            lo, _, hi = part.partition("-")
-            seeds.extend(range(int(lo), int(hi) + 1) if hi else [int(lo)])
+        value = int(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a seed list like 0-9 or 1,3,5") from None
-    if not seeds:
-        raise argparse.ArgumentTypeError(f"{text!r} names no seed")
-    return seeds
+        raise argparse.ArgumentTypeError(f"{clip(text, 40)!r} is not an integer") from None
+    if not lo <= value <= hi:
+        raise argparse.ArgumentTypeError(f"{clip(text, 40)} must be {what}")
+    return value
+
+
+def _seed(text: str) -> int:
+    return _integer(text, 0, MAX_SEED, "an integer in [0, 2**63 - 1]")
+
+
+def _positive_int(text: str) -> int:
+    return _integer(text, 1, 2**31 - 1, ">= 1")
+
+
+def _workers(text: str) -> int:
+    return _integer(text, 1, MAX_WORKERS, f"in [1, {MAX_WORKERS}]")
+
+
+def _repeats(text: str) -> int:
+    return _integer(text, 1, MAX_REPEATS, f"in [1, {MAX_REPEATS}]")
+
+
+def _number(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{clip(text, 40)!r} is not a number") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"{clip(text, 40)} must be a finite number")
+    return value
+
+
+def _seconds(text: str) -> float:
+    value = _number(text)
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"{clip(text, 40)} must be a positive number of seconds")
+    return value
+
+
+def _bench_seconds(text: str) -> float:
+    value = _seconds(text)
+    if value > MAX_BENCH_SECONDS:
+        raise argparse.ArgumentTypeError(f"{clip(text, 40)} must be at most {MAX_BENCH_SECONDS:g} s")
+    return value
 
 
 def _float_list(text: str) -> list[float]:
-    try:
-        return [float(x) for x in text.split(",")]
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a list of seconds like 10,20,30") from None
+    times = []
+    for part in text.split(","):
+        try:
+            times.append(float(part))
+        except ValueError:
+            raise argparse.ArgumentTypeError(
+                f"{clip(text, 60)!r} is not a list of seconds like 10,20,30") from None
+    if any(not math.isfinite(t) or t < 0 for t in times):
+        raise argparse.ArgumentTypeError(f"{clip(text, 60)!r}: times must be finite and >= 0 s")
+    if len(times) > MAX_PANELS:
+        raise argparse.ArgumentTypeError(f"{len(times)} times; a figure has at most {MAX_PANELS} panels")
+    return times
 
 
 def _progress(name: str, dynamics: str):  # type: ignore[no-untyped-def]
@@ -194,8 +303,7 @@ def _overrides(pairs: list[str]) -> dict[str, str]:
 
 def cmd_run(args: argparse.Namespace) -> int:
     scenario = load_scenario(scenario_path(args.scenario), _overrides(args.overrides))
-    if args.duration is not None and not args.duration > 0:
-        raise ScenarioError(f"--duration: {args.duration!r} must be a positive number of seconds")
+    check_run(scenario, args.seed, args.duration, flags=("--seed", "--duration", "--dynamics"))
     if args.seeds:
         return _run_seeds(args, scenario)
     return _run_one(args, scenario)
@@ -267,8 +375,6 @@ def cmd_compare(args: argparse.Namespace) -> int:
     from swarm_mj.compare import compare, format_table, write_outputs
 
     scenario = load_scenario(scenario_path(args.scenario), _overrides(args.overrides))
-    if args.record_every < 1:
-        raise ScenarioError(f"--record-every: {args.record_every} must be >= 1")
 
     def progress(text: str) -> None:
         if not args.quiet:
@@ -287,9 +393,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     from swarm_mj.sweep import parse_grid, summarize, sweep
 
     if args.summarize:
-        if not args.summarize.is_file():
-            raise ScenarioError(f"{args.summarize}: no such sweep CSV")
-        print(summarize(args.summarize, args.metric, args.plot_param, args.plot))
+        print(_summarize(args, summarize))
         return EXIT_OK
     if not args.scenario:
         raise ScenarioError("sweep: give a SCENARIO (or --summarize FILE.csv)")
@@ -297,12 +401,13 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     bad = [d for d in dynamics if d not in ("contact", "ideal")]
     if bad or not dynamics:
         raise ScenarioError(f"--dynamics {args.dynamics}: use contact, ideal or contact,ideal")
-    if args.workers < 1:
-        raise ScenarioError(f"--workers {args.workers}: must be >= 1")
     path = scenario_path(args.scenario)
-    load_scenario(path)  # the file's own errors first, with their lines
-    text = path.read_text()
+    text = load_scenario(path).source  # the file's own errors first, with their lines
     grid = parse_grid(args.grid)
+    runs = math.prod(len(values) for values in grid.values()) * len(args.seeds) * len(dynamics)
+    if LIMITS["runs"].exceeded(runs):
+        what = f"the grid, seeds and dynamics make {runs} runs"
+        raise ScenarioError(f"sweep: {LIMITS['runs'].refusal(what)}")
     report = None if args.quiet else (lambda line: sys.stderr.write(line + "\n"))
     done, failed, skipped = sweep(text, str(path), grid, args.seeds, dynamics, args.out,
                                   args.workers, args.ray, report)
@@ -318,8 +423,6 @@ def cmd_bench(args: argparse.Namespace) -> int:
             print(f"{row['solver']:6s} friction {row['friction']:.1f}  {row['physics_s'] * 1e6:7.1f} us/step"
                   f"  {row['contacts']:5.1f} contacts  {row['status']}")
         return EXIT_OK
-    if args.seconds <= 0 or args.repeats < 1:
-        raise ScenarioError("--seconds must be > 0 and --repeats >= 1")
     doc = run_bench(args.robots, args.seconds, args.repeats,
                     progress=lambda text: sys.stderr.write(text + "\n"))
     print(format_bench(doc))
@@ -329,37 +432,23 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
 def cmd_rerun_from(args: argparse.Namespace) -> int:
     """Repeat a run from its JSON summary alone and check that it gives the same final metrics."""
-    from swarm_mj.config import parse_scenario
+    from swarm_mj.config import load_summary
     from swarm_mj.sim import run_scenario
 
-    try:
-        doc = json.loads(args.summary_file.read_text())
-    except FileNotFoundError:
-        raise ScenarioError(f"{args.summary_file}: no such summary file") from None
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
-        raise ScenarioError(f"{args.summary_file}: not a JSON summary ({err})") from None
-    docs = doc if isinstance(doc, list) else [doc]
-    keys = ("scenario_text", "seed", "dynamics", "duration", "final_metrics")
+    runs = load_summary(args.summary_file)  # every entry validated before the first run
     same = 0
-    for k, entry in enumerate(docs):
-        missing = [key for key in keys if not isinstance(entry, dict) or key not in entry]
-        if missing:
-            raise ScenarioError(f"{args.summary_file}: entry {k} lacks {', '.join(missing)}; "
-                                "write summaries with 'swarm-mj run --summary'")
-        overrides = {"name": json.dumps(entry.get("scenario", "")), **(entry.get("overrides") or {})}
-        scenario = parse_scenario(entry["scenario_text"], f"{args.summary_file}[{k}].scenario_text",
-                                  overrides)
-        result = run_scenario(scenario, dynamics=entry["dynamics"], seed=entry["seed"],
-                              duration=entry["duration"])
+    for record, scenario in runs:
+        result = run_scenario(scenario, dynamics=record.dynamics, seed=record.seed,
+                              duration=record.duration)
         again = result.summary()
-        differs = sorted(name for name, value in entry["final_metrics"].items()
+        differs = sorted(name for name, value in record.final_metrics.items()
                          if again["final_metrics"].get(name) != value)
-        status = "identical" if not differs and again["status"] == entry["status"] else "DIFFERENT"
+        status = "identical" if not differs and again["status"] == record.status else "DIFFERENT"
         same += status == "identical"
-        print(f"{scenario.name} seed={entry['seed']} dynamics={entry['dynamics']}: {status}"
+        print(f"{scenario.name} seed={record.seed} dynamics={record.dynamics}: {status}"
               + (f" ({', '.join(differs)})" if differs else ""))
-    print(f"{same}/{len(docs)} runs reproduced exactly")
-    return EXIT_OK if same == len(docs) else EXIT_FAILED
+    print(f"{same}/{len(runs)} runs reproduced exactly")
+    return EXIT_OK if same == len(runs) else EXIT_FAILED
 
 
 def _write_outputs(args: argparse.Namespace, result: RunResult) -> None:
@@ -371,8 +460,6 @@ def _write_outputs(args: argparse.Namespace, result: RunResult) -> None:
     if args.rrd:
         from swarm_mj.record import write_rrd
 
-        if args.record_every < 1:
-            raise ScenarioError(f"--record-every: {args.record_every} must be >= 1")
         print(f"  wrote recording {write_rrd(result, args.rrd, args.record_every)}")
     if args.figure:
         from swarm_mj.figure import draw_figure
@@ -398,14 +485,63 @@ def cmd_figure(args: argparse.Namespace) -> int:
     from swarm_mj.arrays import load_run
     from swarm_mj.figure import draw_figure
 
-    if not args.saved.is_file():
-        raise ScenarioError(f"{args.saved}: no such saved run")
+    _check_saved_run(args.saved)
     try:
         run = load_run(args.saved)
+    except (ValueError, KeyError, IndexError, TypeError, OSError, EOFError, zipfile.BadZipFile) as err:
+        if isinstance(err, ValueError) and str(err).startswith(str(args.saved)):
+            raise ScenarioError(clip(str(err), 200)) from None  # load_run's own message names the file
+        raise ScenarioError(f"{args.saved}: not a run saved with 'swarm-mj run --save' "
+                            f"({type(err).__name__}: {clip(str(err), 80)})") from None
+    try:
         print(f"drew figure {draw_figure(run, args.output, args.panel_times)}")
-    except (RuntimeError, ValueError) as err:
-        raise ScenarioError(f"{args.saved}: {err}") from None
+    except (RuntimeError, ValueError, IndexError) as err:
+        raise ScenarioError(f"{args.saved}: {clip(str(err), 160)}") from None
     return EXIT_OK
+
+
+def _check_saved_run(path: Path) -> None:
+    """A regular zip file whose arrays fit the memory limit, before numpy reads any of it."""
+    check_regular(path, "saved run (.npz)")
+    try:
+        with zipfile.ZipFile(path) as z:
+            size = sum(info.file_size for info in z.infolist())
+    except (zipfile.BadZipFile, OSError, EOFError) as err:
+        raise ScenarioError(f"{path}: not a run saved with 'swarm-mj run --save' "
+                            f"({clip(str(err), 80)})") from None
+    memory = LIMITS["memory_mb"]
+    if memory.exceeded(size / 1e6):
+        raise ScenarioError(f"{path}: {memory.refusal(f'its arrays hold {size / 1e6:.0f} MB')}")
+
+
+def _summarize(args: argparse.Namespace, summarize: Callable[..., str]) -> str:
+    """``sweep --summarize``: a CSV that is not a sweep's is one line of bad input, not a traceback."""
+    path = args.summarize
+    check_regular(path, "sweep CSV")
+    results = LIMITS["results_bytes"]
+    if results.exceeded(path.stat().st_size):
+        raise ScenarioError(f"{path}: {results.refusal(f'{path.stat().st_size} bytes')}")
+    try:
+        with open(path, newline="", encoding="utf-8") as fh:
+            header = next(csv.reader(fh), [])
+    except UnicodeDecodeError:
+        raise ScenarioError(f"{path}: not a text file (it is not valid UTF-8)") from None
+    except csv.Error as err:
+        raise ScenarioError(f"{path}: not a sweep CSV ({clip(str(err), 80)})") from None
+    lacking = [column for column in SWEEP_COLUMNS if column not in header]
+    if lacking:
+        raise ScenarioError(f"{path}: not a sweep CSV (it lacks {', '.join(lacking)}; its header is "
+                            f"{clip(','.join(header), 60)!r})")
+    try:
+        return summarize(path, args.metric, args.plot_param, args.plot)
+    except InputError:
+        raise
+    except UnicodeDecodeError:
+        raise ScenarioError(f"{path}: not a text file (it is not valid UTF-8)") from None
+    except KeyError as err:
+        raise ScenarioError(f"{path}: not a sweep CSV (no column {clip(str(err.args[0]), 40)!r})") from None
+    except (ValueError, IndexError, csv.Error) as err:
+        raise ScenarioError(f"{path}: not a sweep CSV ({clip(str(err), 80)})") from None
 
 
 def cmd_model(args: argparse.Namespace) -> int:
@@ -444,7 +580,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                 "bench": cmd_bench, "sweep": cmd_sweep}
     try:
         return handlers[args.command](args)
-    except ScenarioError as err:
+    except InputError as err:
         if args.debug:
             traceback.print_exc()
         print(f"swarm-mj: error: {err}", file=sys.stderr)

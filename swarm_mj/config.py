@@ -963,33 +963,129 @@ def load_scenario(path: str | Path, overrides: dict[str, str] | None = None) -> 
 
 
 def check_run(scenario: Scenario, seed: int | None = None, duration: float | None = None,
-              flags: tuple[str, str] = ("seed", "simulation.duration")) -> None:
-    """Check a seed and a duration that replace the scenario's (``--seed``, ``--duration``).
+              dynamics: str | None = None,
+              flags: tuple[str, str, str] = ("seed", "duration", "dynamics")) -> None:
+    """Check a seed, duration and dynamics that replace the scenario's (``--seed``, ``--duration``).
 
     Args:
         scenario: A validated scenario.
         seed: The replacing seed, or None.
         duration: The replacing duration, s, or None.
-        flags: How the two are named in messages.
+        dynamics: The replacing dynamics, or None.
+        flags: How the three are named in messages.
 
     Raises:
         ScenarioError: Naming the flag, the value and what is allowed (or the limit it breaks).
     """
-    seed_flag, duration_flag = flags
+    seed_flag, duration_flag, dynamics_flag = flags
     if seed is not None:
-        problem = BOUNDS[Scenario]["seed"].problem(seed) if isinstance(seed, int) else "must be an integer"
+        if isinstance(seed, bool) or not isinstance(seed, int):
+            raise ScenarioError(f"{seed_flag}: {short(seed)} is not an integer")
+        problem = BOUNDS[Scenario]["seed"].problem(seed)
         if problem:
             raise ScenarioError(f"{seed_flag}: {short(seed)} {problem}")
+    if dynamics is not None and dynamics not in typing.get_args(Dynamics):
+        options = ", ".join(repr(a) for a in typing.get_args(Dynamics))
+        raise ScenarioError(f"{dynamics_flag}: {short(dynamics)} is not allowed; use one of {options}")
     if duration is not None:
-        bound = BOUNDS[SimulationConfig]["duration"]
         if isinstance(duration, bool) or not isinstance(duration, (int, float)):
             raise ScenarioError(f"{duration_flag}: {short(duration)} is not a number of seconds")
-        problem = bound.problem(float(duration))
+        try:
+            problem = BOUNDS[SimulationConfig]["duration"].problem(float(duration))
+        except OverflowError:
+            problem = "is too large for a number"
         if problem:
             raise ScenarioError(f"{duration_flag}: {short(duration)} {problem}")
         longer = dataclasses.replace(scenario, simulation=dataclasses.replace(
             scenario.simulation, duration=float(duration)))
         _check_limits(longer, _Converter(duration_flag, _Located(None)), ())
+
+
+# --- run summaries as input (rerun-from) --------------------------------------------------------
+
+RunStatus = Literal["completed", "diverged", "interrupted"]
+
+
+@dataclass(frozen=True)
+class RunRecord:
+    """What ``rerun-from`` reads from one entry of a ``run --summary`` file (other keys are ignored).
+
+    Attributes:
+        scenario_text: The scenario's YAML, validated like a file.
+        seed: Seed of the run.
+        dynamics: ``contact`` or ``ideal``.
+        duration: Simulated time, s.
+        status: How the run ended.
+        final_metrics: Final value of each metric (null where undefined).
+        scenario: Scenario name.
+        overrides: The run's ``--set`` overrides, dotted key to YAML text.
+    """
+
+    scenario_text: str
+    seed: int
+    dynamics: Dynamics
+    duration: float
+    status: RunStatus
+    final_metrics: dict[str, float | None]
+    scenario: str = ""
+    overrides: dict[str, str] = field(default_factory=dict)
+
+
+BOUNDS[RunRecord] = {
+    "seed": BOUNDS[Scenario]["seed"],
+    "duration": BOUNDS[SimulationConfig]["duration"],
+    "final_metrics": Bound(-math.inf, math.inf, allowed="a finite number or null"),
+}
+
+
+def load_summary(path: str | Path) -> list[tuple[RunRecord, Scenario]]:
+    """Read and validate a ``run --summary`` file: every entry and its scenario, before any run.
+
+    Raises:
+        ScenarioError: Naming the file, the entry and key (``[2].dynamics``), the value and what is
+            allowed; the scenario text's own errors name ``FILE[k].scenario_text`` and its line.
+    """
+    import json
+
+    file = str(path)
+    try:
+        text = decode_text(read_input(path, LIMITS["results_bytes"], "summary file"), path)
+        doc = json.loads(text)
+    except InputError as err:
+        raise ScenarioError(str(err)) from None
+    except json.JSONDecodeError as err:
+        raise ScenarioError(f"{file}:{err.lineno}: not a JSON summary: {err.msg}") from None
+    except RecursionError:
+        raise ScenarioError(f"{file}: not a JSON summary: nested too deeply") from None
+    except ValueError as err:  # an integer of more than 4300 digits
+        raise ScenarioError(f"{file}: not a JSON summary: {clip(str(err))}") from None
+    entries = doc if isinstance(doc, list) else [doc]
+    if not entries:
+        raise ScenarioError(f"{file}: the summary lists no runs")
+    if LIMITS["runs"].exceeded(len(entries)):
+        raise ScenarioError(f"{file}: {LIMITS['runs'].refusal(f'{len(entries)} runs')}")
+    conv = _Converter(file, _Located(None))
+    names = [f.name for f in dataclasses.fields(RunRecord)]
+    required = [f.name for f in dataclasses.fields(RunRecord)
+                if f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING]
+    out = []
+    for k, entry in enumerate(entries):
+        base: tuple[str | int, ...] = (k,) if isinstance(doc, list) else ()
+        if not isinstance(entry, dict):
+            raise conv.fail(base, f"expected a run's summary (a mapping), got a {type(entry).__name__}")
+        missing = [key for key in required if key not in entry]
+        if missing:
+            raise ScenarioError(f"{file}: entry {k} lacks {', '.join(missing)}; write summaries with "
+                                "'swarm-mj run --summary'")
+        record = conv.dataclass(RunRecord, {key: entry[key] for key in names if key in entry}, base)
+        _check_bounds(record, conv, base)
+        overrides = {"name": json.dumps(record.scenario), **record.overrides}
+        scenario = parse_scenario(record.scenario_text, f"{file}[{k}].scenario_text", overrides)
+        at = f"{file}: {dotted(base) + '.' if base else ''}"
+        check_run(scenario, record.seed, record.duration, record.dynamics,
+                  flags=(f"{at}seed", f"{at}duration", f"{at}dynamics"))
+        out.append((record, scenario))
+    return out
 
 
 SCENARIO_DIR = Path(__file__).resolve().parent.parent / "scenarios"

@@ -73,8 +73,8 @@ LIMITS: dict[str, Limit] = {
     "file_bytes": Limit("SWARM_MJ_MAX_FILE_BYTES", 1_000_000, "bytes",
                         "the YAML parser is pure Python (about 1 s per MB); shipped scenarios are "
                         "under 3 kB"),
-    "summary_bytes": Limit("SWARM_MJ_MAX_SUMMARY_BYTES", 64_000_000, "bytes",
-                           "a summary is read whole; one run's entry is about 6 kB"),
+    "results_bytes": Limit("SWARM_MJ_MAX_RESULTS_BYTES", 64_000_000, "bytes",
+                           "run summaries and sweep CSVs are read whole; a run's entry is about 6 kB"),
     "depth": Limit("SWARM_MJ_MAX_DEPTH", 32, "levels of nesting",
                    "a scenario nests at most 6 levels; deep nesting exhausts the parser's stack"),
     "yaml_values": Limit("SWARM_MJ_MAX_YAML_VALUES", 100_000, "YAML values",
@@ -171,6 +171,21 @@ def read_input(path: str | Path, limit: Limit, what: str) -> bytes:
         raise InputError(f"{path}: cannot be read: {err.strerror}") from None
     finally:
         os.close(fd)
+
+
+def check_regular(path: str | Path, what: str) -> None:
+    """Refuse a missing path, a directory, a FIFO or a device before a library opens it and blocks."""
+    path = Path(path)
+    try:
+        mode = path.stat().st_mode
+    except FileNotFoundError:
+        raise InputError(f"{path}: no such file") from None
+    except OSError as err:
+        raise InputError(f"{path}: cannot be read: {err.strerror}") from None
+    if stat.S_ISDIR(mode):
+        raise InputError(f"{path}: is a directory, not a {what}")
+    if not stat.S_ISREG(mode):
+        raise InputError(f"{path}: is {_file_kind(mode)}, not a {what} (give a regular file)")
 
 
 def _file_kind(mode: int) -> str:

@@ -18,7 +18,7 @@ from numpy.typing import NDArray
 
 from swarm_mj import controller as ctl
 from swarm_mj import regions
-from swarm_mj.config import Dynamics, FailEvent, Scenario
+from swarm_mj.config import Dynamics, FailEvent, Scenario, check_run
 from swarm_mj.events import Formations, choose_failures
 from swarm_mj.expectations import METRICS, CheckResult, evaluate, parse_expectation
 from swarm_mj.initial import sample_initial_state
@@ -165,6 +165,7 @@ class Simulation:
         seed: int | None = None,
         duration: float | None = None,
     ) -> None:
+        check_run(scenario, seed, duration, dynamics)  # overrides get the file's checks and limits
         sim = scenario.simulation
         sim = replace(sim, dynamics=dynamics or sim.dynamics, duration=duration or sim.duration)
         scenario = replace(scenario, seed=scenario.seed if seed is None else seed, simulation=sim)
