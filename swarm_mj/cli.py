@@ -182,6 +182,13 @@ def _ranges(text: str, what: str, example: str) -> list[tuple[int, int]]:
 
 
 def _seed_list(text: str) -> list[int]:
+    try:
+        return _seeds(text)
+    except InputError as err:  # a limit variable set wrong; argparse would hide the message
+        raise argparse.ArgumentTypeError(str(err)) from None
+
+
+def _seeds(text: str) -> list[int]:
     ranges = _ranges(text, "seed list", "0-9 or 1,3,5")
     if max(hi for _, hi in ranges) > MAX_SEED:
         raise argparse.ArgumentTypeError(f"{clip(text, 60)!r}: seeds must be in [0, 2**63 - 1]")
@@ -193,6 +200,13 @@ def _seed_list(text: str) -> list[int]:
 
 
 def _count_list(text: str) -> list[int]:
+    try:
+        return _counts(text)
+    except InputError as err:
+        raise argparse.ArgumentTypeError(str(err)) from None
+
+
+def _counts(text: str) -> list[int]:
     ranges = _ranges(text, "list of robot counts", "100,1000")
     if any(lo != hi for lo, hi in ranges):
         raise argparse.ArgumentTypeError(f"{clip(text, 60)!r}: give robot counts one by one, e.g. 100,1000")

@@ -684,6 +684,7 @@ def _check_limits(s: Scenario, conv: _Converter, where: tuple[str | int, ...] | 
     if LIMITS["memory_mb"].exceeded(total / 1e6):
         blame = {"recorded samples": length,
                  "RBF network": ("controller", "rbf_tracking_levels"),
+                 "model": ("robots", "count"),
                  "neighbour pairs": ("controller", "detection_range")}
         biggest = max(parts, key=lambda k: parts[k])
         detail = ", ".join(f"{name} {size / 1e6:.0f} MB" for name, size in parts.items())
@@ -692,12 +693,15 @@ def _check_limits(s: Scenario, conv: _Converter, where: tuple[str | int, ...] | 
 
 
 def estimate_memory(s: Scenario) -> dict[str, float]:
-    """Bytes a run of the scenario needs at its peak, by part (measured, rounded up; see README).
+    """Bytes a run of the scenario needs at its peak, by part: an upper bound within about 2x of
+    what runs measured (tests/test_hostile.py checks both sides; the README has the figures).
 
     - Recorded samples: every control step keeps positions, velocities, ranges and flags of every
-      robot and about 25 metrics; 80 bytes per robot and 2 kB per sample (lists, then arrays).
-    - RBF network: weights (N, n, 2) and features (N, n) with their temporaries; 40 bytes per
-      robot and centre.
+      robot and about 25 metrics, first in lists, then as arrays: 100 bytes per robot and 4 kB per
+      sample.
+    - RBF network: weights (N, n, 2) and features (N, n) with their temporaries: 48 bytes per robot
+      and centre.
+    - Model: MuJoCo's model and data, about 20 kB per robot.
     - Neighbour pairs: at most every robot within reach of another, at the densest packing of
       discs of the robots' radius (2 sqrt(3) r^2 per robot); about 100 bytes per pair.
     """
@@ -711,8 +715,9 @@ def estimate_memory(s: Scenario) -> dict[str, float]:
     per_robot = math.pi * reach**2 / (2.0 * math.sqrt(3.0) * s.robots.radius**2)
     pairs = n * min(n, per_robot)
     return {
-        "recorded samples": samples * (80.0 * n + 400.0 * groups + 2000.0),
-        "RBF network": 40.0 * n * centres + 200.0 * centres,
+        "recorded samples": samples * (100.0 * n + 400.0 * groups + 4000.0),
+        "RBF network": 48.0 * n * centres + 200.0 * centres,
+        "model": 20e3 * (n + len(s.walls)),
         "neighbour pairs": 100.0 * pairs,
     }
 

@@ -71,7 +71,7 @@ class Limit:
 
 LIMITS: dict[str, Limit] = {
     "file_bytes": Limit("SWARM_MJ_MAX_FILE_BYTES", 1_000_000, "bytes",
-                        "the YAML parser is pure Python (about 1 s per MB); shipped scenarios are "
+                        "the parser takes about 0.6 s per 100,000 values; shipped scenarios are "
                         "under 3 kB"),
     "results_bytes": Limit("SWARM_MJ_MAX_RESULTS_BYTES", 64_000_000, "bytes",
                            "run summaries and sweep CSVs are read whole; a run's entry is about 6 kB"),

@@ -9,10 +9,18 @@ import yaml
 
 from swarm_mj import ScenarioError, load_scenario
 from swarm_mj.cli import main
+from swarm_mj.inputs import LIMITS
 
 CORPUS = Path(__file__).resolve().parent / "bad_scenarios"
 EXPECTED: dict[str, str] = yaml.safe_load((CORPUS / "expected.yaml").read_text())
 FILES = sorted(p for p in CORPUS.glob("*.yaml") if p.name != "expected.yaml")
+
+
+@pytest.fixture(autouse=True)
+def _default_limits(monkeypatch):
+    """The pinned messages quote the default limits; a variable set in the shell must not change them."""
+    for limit in LIMITS.values():
+        monkeypatch.delenv(limit.env, raising=False)
 
 
 def _expected(path: Path) -> str:
@@ -20,7 +28,7 @@ def _expected(path: Path) -> str:
 
 
 def test_every_file_has_an_expected_message():
-    assert len(FILES) >= 30
+    assert len(FILES) >= 90
     assert {p.name for p in FILES} == set(EXPECTED)
 
 
