@@ -48,6 +48,8 @@ def _parser() -> argparse.ArgumentParser:
         description="Region-based shape control of a robot swarm with an adaptive RBF network "
         "(Lan et al. 2018), simulated in MuJoCo. SCENARIO is a YAML file or the name of a "
         f"shipped scenario in {SCENARIO_DIR.name}/ (see 'swarm-mj list').",
+        epilog="Limits on what an input may ask for, each raised by its environment variable: "
+        + ", ".join(f"{limit.env} ({limit.default} {limit.unit})" for limit in LIMITS.values()) + ".",
     )
     p.add_argument("--debug", action="store_true", help="show Python tracebacks on errors")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=_Parser)

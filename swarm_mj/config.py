@@ -22,7 +22,7 @@ import yaml
 
 from swarm_mj import regions
 from swarm_mj.controller import ControllerParams
-from swarm_mj.inputs import LIMITS, InputError, clip, decode_text, dotted, load_yaml, read_input, short
+from swarm_mj.inputs import LIMITS, Bound, InputError, clip, decode_text, dotted, load_yaml, read_input, short
 from swarm_mj.plant import DISTURBANCE_MODELS, DYNAMICS_MODELS
 
 Dynamics = Literal["contact", "ideal"]
@@ -352,63 +352,6 @@ class Scenario:
 
 
 # --- allowed ranges ----------------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class Bound:
-    """The values a numeric field allows: lo <= x <= hi (or <, where open), finite unless inf_ok.
-
-    Every number in a scenario has one, so that no value, however large, can overflow what is
-    computed from it (areas, step counts) or run without end. The bounds are wide: they keep the
-    arithmetic finite and say what is physically meant, they do not tune anything.
-
-    Attributes:
-        lo: Smallest allowed value.
-        hi: Largest allowed value.
-        lo_open: lo itself is not allowed.
-        hi_open: hi itself is not allowed.
-        inf_ok: +inf is allowed too (it means "no bound").
-        unit: Unit for messages, with a leading space (" m").
-        allowed: Replaces the generated "must be ..." text when given.
-        limit: Name of a :data:`swarm_mj.inputs.LIMITS` entry that also caps the value (robots).
-    """
-
-    lo: float
-    hi: float
-    lo_open: bool = False
-    hi_open: bool = False
-    inf_ok: bool = False
-    unit: str = ""
-    allowed: str = ""
-    limit: str = ""
-
-    def problem(self, x: float) -> str | None:
-        """What is wrong with x ("must be ..."), or None when it is allowed."""
-        finite = not isinstance(x, float) or math.isfinite(x)
-        if self.inf_ok and x == math.inf:
-            return None
-        above = x >= self.lo if not self.lo_open else x > self.lo
-        below = x <= self.hi if not self.hi_open else x < self.hi
-        if finite and above and below:
-            if self.limit and LIMITS[self.limit].exceeded(x):
-                lim = LIMITS[self.limit]
-                return f"is more than the limit of {lim.value()} {lim.unit} (set {lim.env} to raise it)"
-            return None
-        if self.allowed:
-            return f"must be {self.allowed}"
-        no_bound = " (.inf for no bound)" if self.inf_ok else ""
-        positive = self.lo > 0 or (self.lo == 0 and self.lo_open)
-        if self.lo >= 0 and (not finite or x < 0 or (positive and x <= 0)):
-            if self.inf_ok:
-                return "must be > 0 (.inf for no bound)"
-            return "must be a positive finite number" if positive else "must be a finite number >= 0"
-        if not finite:
-            return "must be finite"
-        if not above:
-            return f"must be {'more than' if self.lo_open else 'at least'} {self.lo:g}{self.unit}"
-        if self.hi_open:
-            return f"must be in [{self.lo:g}, {self.hi:g}){self.unit}"
-        return f"must be at most {self.hi:g}{self.unit}{no_bound}"
 
 
 LENGTH = 1e6  # m: positions and sizes; beyond this float64 keeps no useful resolution at robot scale

@@ -17,6 +17,7 @@ subclasses it, so the CLI reports both as bad input (exit 2).
 
 from __future__ import annotations
 
+import math
 import os
 import reprlib
 import stat
@@ -87,10 +88,69 @@ LIMITS: dict[str, Limit] = {
     "rbf_centres": Limit("SWARM_MJ_MAX_RBF_CENTRES", 10_000, "RBF centres",
                          "weights and features are (robots x centres) arrays; the default is 441"),
     "memory_mb": Limit("SWARM_MJ_MAX_MEMORY_MB", 4_096, "MB",
-                       "the estimated peak memory of a run (recorded samples, network, neighbours)"),
+                       "the estimated peak memory of a run (samples, network, model, neighbours)"),
     "runs": Limit("SWARM_MJ_MAX_RUNS", 100_000, "runs",
                   "seed lists, sweep grids and summaries are enumerated up front"),
 }
+
+@dataclass(frozen=True)
+class Bound:
+    """The values a numeric field allows: lo <= x <= hi (or <, where open), finite unless inf_ok.
+
+    Every number in a scenario has one (``config.BOUNDS``, or a field's own
+    ``dataclasses.field(metadata={"bound": Bound(...)})``; this module imports nothing of swarm_mj,
+    so the controller's parameters can state theirs), so that no value, however large, can
+    overflow what is computed from it (areas, step counts) or run without end. The bounds are
+    wide: they keep the arithmetic finite and say what is physically meant; they tune nothing.
+
+    Attributes:
+        lo: Smallest allowed value.
+        hi: Largest allowed value.
+        lo_open: lo itself is not allowed.
+        hi_open: hi itself is not allowed.
+        inf_ok: +inf is allowed too (it means "no bound").
+        unit: Unit for messages, with a leading space (" m").
+        allowed: Replaces the generated "must be ..." text when given.
+        limit: Name of a :data:`swarm_mj.inputs.LIMITS` entry that also caps the value (robots).
+    """
+
+    lo: float
+    hi: float
+    lo_open: bool = False
+    hi_open: bool = False
+    inf_ok: bool = False
+    unit: str = ""
+    allowed: str = ""
+    limit: str = ""
+
+    def problem(self, x: float) -> str | None:
+        """What is wrong with x ("must be ..."), or None when it is allowed."""
+        finite = not isinstance(x, float) or math.isfinite(x)
+        if self.inf_ok and x == math.inf:
+            return None
+        above = x >= self.lo if not self.lo_open else x > self.lo
+        below = x <= self.hi if not self.hi_open else x < self.hi
+        if finite and above and below:
+            if self.limit and LIMITS[self.limit].exceeded(x):
+                lim = LIMITS[self.limit]
+                return f"is more than the limit of {lim.value()} {lim.unit} (set {lim.env} to raise it)"
+            return None
+        if self.allowed:
+            return f"must be {self.allowed}"
+        no_bound = " (.inf for no bound)" if self.inf_ok else ""
+        positive = self.lo > 0 or (self.lo == 0 and self.lo_open)
+        if self.lo >= 0 and (not finite or x < 0 or (positive and x <= 0)):
+            if self.inf_ok:
+                return "must be > 0 (.inf for no bound)"
+            return "must be a positive finite number" if positive else "must be a finite number >= 0"
+        if not finite:
+            return "must be finite"
+        if not above:
+            return f"must be {'more than' if self.lo_open else 'at least'} {self.lo:g}{self.unit}"
+        if self.hi_open:
+            return f"must be in [{self.lo:g}, {self.hi:g}){self.unit}"
+        return f"must be at most {self.hi:g}{self.unit}{no_bound}"
+
 
 _SHORT = reprlib.Repr()
 _SHORT.maxlevel = 2
