@@ -615,3 +615,24 @@ def test_a_sample_as_processes_within_time_and_memory(tmp_path):
         code, err, seconds, peak_mb = _process(argv, tmp_path)
         _assert_refused(code, err, needle, seconds)
         assert peak_mb < MEMORY_MB, f"{argv}: {peak_mb:.0f} MB"
+
+
+def test_anchors_aliases_and_merge_keys_within_the_limits_still_load():
+    """The strict loader refuses bombs and cycles, not YAML's ordinary reuse of a mapping."""
+    anchored = parse_scenario("""robots: {count: 12}
+groups:
+  - {name: a, count: 6, initial: &start {size: [12.0, 12.0], speed_max: 1.0, center: [-20.0, 0.0]},
+     regions: &r [{shape: circle, radius: 3.0}]}
+  - {name: b, count: 6, initial: {<<: *start, center: [20.0, 0.0]}, regions: *r}
+simulation: {duration: 5.0}
+""", "anchored.yaml")
+    expanded = parse_scenario("""robots: {count: 12}
+groups:
+  - {name: a, count: 6, initial: {size: [12.0, 12.0], speed_max: 1.0, center: [-20.0, 0.0]},
+     regions: [{shape: circle, radius: 3.0}]}
+  - {name: b, count: 6, initial: {size: [12.0, 12.0], speed_max: 1.0, center: [20.0, 0.0]},
+     regions: [{shape: circle, radius: 3.0}]}
+simulation: {duration: 5.0}
+""", "expanded.yaml")
+    assert anchored.groups == expanded.groups
+    assert anchored.groups[1].initial.center == (20.0, 0.0)  # the merge key's own value wins
