@@ -200,6 +200,8 @@ class Simulation:
         self._density_before = float("nan")
         self._samples = 0
         self.control_every = int(round(sim.control_period / sim.timestep))
+        # Called with (model, data) just before every mj_step; the bench times the bare floor there.
+        self.step_probe: Callable[[mujoco.MjModel, mujoco.MjData], None] | None = None
         walls = scenario.walls
         self._wall_lo, self._wall_hi = wall_bounds(walls)  # (W, 2) each
 
@@ -378,6 +380,7 @@ class Simulation:
         n_steps = int(round(sc.simulation.duration / dt))
         mass = sc.robots.mass
         control_dt = sc.simulation.control_period
+        speed_limit = sc.simulation.speed_limit  # m/s
         times: list[float] = []
         pos: list[FloatArray] = []
         vel: list[FloatArray] = []
@@ -456,7 +459,24 @@ class Simulation:
                 d.qfrc_applied[idx.dof] = mass * accel
                 tock = clock()
                 spent["plant"] += tock - tick
-                mujoco.mj_step(m, d)
+                if self.step_probe is not None:
+                    self.step_probe(m, d)
+                try:
+                    mujoco.mj_step(m, d)
+                except mujoco.FatalError as err:  # e.g. the contact arena exhausted by a runaway
+                    status = "diverged"
+                    message = (f"diverged at t={t + dt:.3f} s: MuJoCo stopped ({err}); the recording "
+                               "stops at the last good sample; likely cause: a robot ran away")
+                    break
+                # The guard every physics step, not only every control step: a runaway f_i can go
+                # from 9 to 59,000 m/s in 20 ms, and MuJoCo's broadphase then exhausts its arena.
+                # Components, not norms (two reductions, no allocation); NaN fails the comparison.
+                if not (d.qvel.max() <= speed_limit and -d.qvel.min() <= speed_limit):
+                    status = "diverged"
+                    message = self._divergence(t + dt, self.positions(), self.velocities()) or (
+                        f"diverged at t={t + dt:.3f} s: a speed beyond simulation.speed_limit "
+                        f"{speed_limit:g} m/s")
+                    break
                 if d.ncon:
                     rr, rw = self._contacts()
                     contacts[0] = max(contacts[0], rr)

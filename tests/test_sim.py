@@ -127,3 +127,40 @@ simulation: {{duration: 1.5}}
         assert result.metrics["min_distance"][k] == pytest.approx(min(float(d.min()), cap), rel=1e-12)
         below += float(d.min()) < cap
     assert below > 0  # some pairs were within the range, so the minimum was really searched
+
+
+def test_a_runaway_between_control_steps_stops_at_the_physics_step_that_crosses_the_limit(small):
+    # Negative drag (f = +1000 v, 1/s) multiplies a speed by e^2 ~ 7.4 per 2 ms physics step: from
+    # <= 1 m/s it passes the 30 m/s limit within 4 steps, inside the first 10 ms control period.
+    # A guard that ran only every control step would first see it at t = 0.01 s, near 1e4 m/s.
+    sc = replace(small, plant=replace(small.plant, dynamics=replace(small.plant.dynamics, model="linear_drag",
+                                                                    params={"c": -1000.0})),
+                 simulation=replace(small.simulation, speed_limit=30.0))
+    result = Simulation(sc, dynamics="ideal").run()
+    assert result.status == "diverged"
+    t = float(result.message.split("t=")[1].split(" s")[0])
+    assert 0 < t < sc.simulation.control_period  # stopped between control steps
+    fastest = float(result.message.split("reached ")[1].split(" m/s")[0])
+    assert 30.0 < fastest < 30.0 * 7.4 * 1.01  # the first step past the limit, not a later one
+    assert list(result.times) == [0.0]  # what was recorded before is kept
+
+
+def test_a_mujoco_fatal_error_ends_the_run_as_diverged(small, monkeypatch):
+    import mujoco
+
+    from swarm_mj import sim as sim_module
+
+    calls = {"n": 0}
+    step = mujoco.mj_step
+
+    def failing_step(m, d):
+        calls["n"] += 1
+        if calls["n"] > 40:  # after 8 control periods
+            raise mujoco.FatalError("mj_stackAlloc: out of memory")
+        step(m, d)
+
+    monkeypatch.setattr(sim_module.mujoco, "mj_step", failing_step)
+    result = Simulation(small, dynamics="contact").run()
+    assert result.status == "diverged" and "mj_stackAlloc" in result.message
+    assert len(result.times) == 9 and np.all(np.isfinite(result.positions))
+    assert not result.passed
