@@ -1,16 +1,21 @@
 """``swarm-mj bench``: what swarm_mj costs on top of MuJoCo's own floor, at several swarm sizes.
 
 For each robot count the benchmark builds a scaled copy of the narrow-space start (the same density:
-start area and circle scaled by sqrt(N / 100); no walls), warms up, and then measures per physics
-step, as medians over repeats in one process:
+start area and circle scaled by sqrt(N / 100); no walls) and runs it for ``warmup + seconds``. The
+first ``warmup`` seconds are not timed (compiling, caches, the robots' first approach and contacts);
+over the rest it measures, per physics step, in CPU time of this one process:
 
-- ``floor``: bare ``mj_step`` on the same model and state, contacts on (nothing else);
-- ``loop``: the whole swarm_mj step loop (controller, plant forces, metrics, physics);
-- the loop's parts, timed inside the loop (:attr:`swarm_mj.sim.RunResult.timings`);
+- ``floor``: a bare ``mj_step`` on a copy of the loop's state, taken just before each of the
+  loop's own steps (:class:`FloorProbe`): the same model, state, controls and contacts;
+- ``loop``: the whole swarm_mj step loop (controller, plant forces, guard, metrics, physics), less
+  the probe's own cost;
+- the loop's parts, timed inside the loop over the whole run (:attr:`swarm_mj.sim.RunResult.timings`);
 - ``record``: writing the run's ``.rrd``, per physics step of the run.
 
-Ratios to the floor are the headline (these machines are shared and noisy; absolute times are
-context). The JSON output holds the machine, the versions and the settings.
+Ratios to the floor are the headline: floor and loop are timed interleaved in one process, so load
+from other processes on a shared machine slows both alike. The real-time factor (simulated seconds
+per CPU second on one core) is context, as are the absolute times. The JSON output holds the
+machine, the versions and the settings.
 """
 
 from __future__ import annotations
@@ -51,59 +56,110 @@ def scaled_scenario(n: int, seconds: float) -> Scenario:
     )
 
 
-def _floor_per_step(sim: Simulation, steps: int) -> float:
-    """Seconds per bare mj_step from the simulation's current state (on a copy of its data)."""
-    data = mujoco.MjData(sim.model)
-    data.qpos[:] = sim.data.qpos
-    data.qvel[:] = sim.data.qvel
-    data.ctrl[:] = sim.data.ctrl
-    mujoco.mj_forward(sim.model, data)
-    start = time.perf_counter()
-    for _ in range(steps):
-        mujoco.mj_step(sim.model, data)
-    return (time.perf_counter() - start) / steps
+class FloorProbe:
+    """The bare ``mj_step`` floor, timed inside the loop: installed as ``Simulation.step_probe``, it
+    copies the loop's state into a scratch ``MjData`` just before each of the loop's own steps and
+    times one bare ``mj_step`` there, in CPU time of this process.
+
+    Timing both in one process and interleaved step by step makes the ratio loop / floor immune to
+    load from other processes on a shared machine (both slow down together), which separate runs
+    are not. Steps before ``start`` (s of simulated time) are the warm-up and are not timed.
+    """
+
+    def __init__(self, model: mujoco.MjModel, start: float) -> None:
+        self.scratch = mujoco.MjData(model)
+        self.start = start
+        self.floor_s = 0.0  # CPU s spent in the probe's bare steps
+        self.overhead_s = 0.0  # CPU s of the probe itself (copies and bare steps), not the loop's
+        self.steps = 0
+        self.contacts = 0  # contacts summed over the timed steps (the loop's state before each)
+        self.first_cpu: float | None = None  # process time when the timed window opened
+
+    def __call__(self, m: mujoco.MjModel, d: mujoco.MjData) -> None:
+        enter = time.process_time()
+        if d.time < self.start - 1e-9:
+            return
+        if self.first_cpu is None:
+            self.first_cpu = enter
+        s = self.scratch
+        s.time = d.time
+        s.qpos[:] = d.qpos
+        s.qvel[:] = d.qvel
+        s.ctrl[:] = d.ctrl
+        s.qfrc_applied[:] = d.qfrc_applied
+        s.qacc_warmstart[:] = d.qacc_warmstart  # the solver starts where the loop's would
+        tick = time.process_time()
+        mujoco.mj_step(m, s)
+        tock = time.process_time()
+        self.floor_s += tock - tick
+        self.overhead_s += tock - enter
+        self.steps += 1
+        self.contacts += d.ncon
+
+
+def _measure(scenario: Scenario, warmup: float) -> tuple[dict[str, float], Any]:
+    """One run of ``scenario`` with the floor probe; CPU seconds per physics step in the timed window."""
+    sim = Simulation(scenario)
+    probe = FloorProbe(sim.model, warmup)
+    sim.step_probe = probe
+    result = sim.run()
+    end = time.process_time()
+    if result.status != "completed":
+        raise RuntimeError(f"bench run with {scenario.robots.count} robots stopped: {result.message}")
+    if probe.first_cpu is None or probe.steps == 0:
+        raise RuntimeError("the timed window is empty: --seconds must be at least one physics step")
+    loop = (end - probe.first_cpu - probe.overhead_s) / probe.steps
+    return {"floor_s": probe.floor_s / probe.steps, "loop_s": loop, "steps": probe.steps,
+            "contacts_per_step": probe.contacts / probe.steps}, result
 
 
 def bench_size(n: int, seconds: float, repeats: int, warmup: float) -> dict[str, Any]:
-    """Measure one robot count; returns per-step medians in seconds and ratios to the floor."""
+    """Measure one robot count: per-step medians (CPU s) and ratios to the floor, over repeats.
+
+    Each repeat is one run of ``warmup + seconds`` simulated seconds; the first ``warmup`` seconds
+    (compiling, caches, the robots' first approach and contacts) are not timed. The ratios are
+    taken within each repeat, then the median over repeats is reported.
+    """
     from swarm_mj.record import write_rrd
 
-    scenario = scaled_scenario(n, seconds)
+    scenario = scaled_scenario(n, warmup + seconds)
     t0 = time.perf_counter()
-    Simulation(scenario, duration=warmup)  # first build: compile and sample the start
+    Simulation(scenario)  # first build: compile (or load the cached model) and sample the start
     build_s = time.perf_counter() - t0
-    loops, floors, records, parts = [], [], [], []
-    steps = int(round(seconds / scenario.simulation.timestep))
+    rows, parts = [], []
     for _ in range(repeats):
-        warm = Simulation(scenario, duration=warmup)
-        warm.run()
-        floors.append(_floor_per_step(warm, steps))
-        sim = Simulation(scenario, duration=seconds)
-        result = sim.run()
-        if result.status != "completed":
-            raise RuntimeError(f"bench run with {n} robots stopped: {result.message}")
-        loops.append(result.wall_time / steps)
-        parts.append({k: v / steps for k, v in getattr(result, "timings", {}).items()})
+        row, result = _measure(scenario, warmup)
         with tempfile.TemporaryDirectory() as tmp:
-            t1 = time.perf_counter()
+            t1 = time.process_time()
             write_rrd(result, Path(tmp) / "bench.rrd")
-            records.append((time.perf_counter() - t1) / steps)
-    floor = statistics.median(floors)
-    loop = statistics.median(loops)
-    record = statistics.median(records)
-    part_medians = {k: statistics.median(p[k] for p in parts) for k in parts[0]} if parts[0] else {}
+            # Recording covers the whole run; charge it per physics step of the whole run.
+            row["record_s"] = (time.process_time() - t1) / round((warmup + seconds) / scenario.simulation.timestep)
+        rows.append(row)
+        whole = round((warmup + seconds) / scenario.simulation.timestep)
+        parts.append({k: v / whole for k, v in getattr(result, "timings", {}).items()})
+
+    def median(key: str) -> float:
+        return statistics.median(r[key] for r in rows)
+
+    ratio = statistics.median(r["loop_s"] / r["floor_s"] for r in rows)
+    ratio_rec = statistics.median((r["loop_s"] + r["record_s"]) / r["floor_s"] for r in rows)
+    loop = median("loop_s")
+    dt = scenario.simulation.timestep
     return {
         "robots": n,
-        "steps": steps,
+        "steps": rows[0]["steps"],
         "build_s": build_s,
-        "floor_s": floor,
+        "floor_s": median("floor_s"),
         "loop_s": loop,
-        "record_s": record,
-        "parts_s": part_medians,
-        "loop_over_floor": loop / floor,
-        "loop_and_record_over_floor": (loop + record) / floor,
-        "record_over_loop": record / loop,
-        "per_robot_step_s": (loop + record) / n,
+        "record_s": median("record_s"),
+        "parts_s": {k: statistics.median(p[k] for p in parts) for k in parts[0]} if parts[0] else {},
+        "contacts_per_step": median("contacts_per_step"),
+        "loop_over_floor": ratio,
+        "loop_and_record_over_floor": ratio_rec,
+        "record_over_loop": median("record_s") / loop,
+        "real_time_factor": dt / loop,  # simulated s per CPU s, one core
+        "real_time_factor_with_record": dt / (loop + median("record_s")),
+        "per_robot_step_s": (loop + median("record_s")) / n,
         "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
     }
 
@@ -137,7 +193,7 @@ def solver_jam(solvers: Sequence[str] = ("CG", "Newton"), frictions: Sequence[fl
     return rows
 
 
-def run_bench(sizes: Sequence[int], seconds: float = 1.0, repeats: int = 3, warmup: float = 0.5,
+def run_bench(sizes: Sequence[int], seconds: float = 1.0, repeats: int = 3, warmup: float = 1.0,
               progress: Callable[[str], None] | None = None) -> dict[str, Any]:
     rows = []
     for n in sizes:
@@ -157,14 +213,15 @@ def run_bench(sizes: Sequence[int], seconds: float = 1.0, repeats: int = 3, warm
 
 
 def format_bench(doc: dict[str, Any]) -> str:
-    header = ["robots", "floor us/step", "loop us/step", "loop/floor", "+record/floor", "record/loop",
-              "parts (us/step)"]
+    header = ["robots", "floor us/step", "loop us/step", "loop/floor", "+record/floor", "real time x",
+              "record/loop", "contacts/step", "parts over the whole run (us/step)"]
     lines = []
     for r in doc["sizes"]:
         parts = ", ".join(f"{k} {v * 1e6:.0f}" for k, v in r["parts_s"].items())
         lines.append([str(r["robots"]), f"{r['floor_s'] * 1e6:.0f}", f"{r['loop_s'] * 1e6:.0f}",
                       f"{r['loop_over_floor']:.2f}", f"{r['loop_and_record_over_floor']:.2f}",
-                      f"{r['record_over_loop']:.1%}", parts])
+                      f"{r['real_time_factor']:.2f}", f"{r['record_over_loop']:.1%}",
+                      f"{r['contacts_per_step']:.1f}", parts])
     widths = [max(len(x[k]) for x in [header, *lines]) for k in range(len(header))]
     return "\n".join("  ".join(c.ljust(w) for c, w in zip(row, widths, strict=True)).rstrip()
                      for row in [header, *lines])

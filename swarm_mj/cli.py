@@ -125,12 +125,16 @@ def _parser() -> argparse.ArgumentParser:
 
     bench = sub.add_parser("bench", help="cost of the step loop over MuJoCo's bare mj_step",
                            description="Measure, per physics step and for each robot count, the bare "
-                           "mj_step floor, the whole loop and its parts, and recording; print ratios to "
-                           "the floor and write JSON with the machine and versions.")
+                           "mj_step floor (timed in the loop, on a copy of its state, in CPU time), the "
+                           "whole loop and its parts, and recording; print ratios to the floor and the "
+                           "real-time factor, and write JSON with the machine and versions.")
     bench.add_argument("--robots", type=_seed_list, default=[100, 1000], metavar="LIST",
                        help="robot counts, e.g. 100,1000,10000 (default: 100,1000)")
     bench.add_argument("--seconds", type=float, default=1.0, help="simulated seconds per measured run")
     bench.add_argument("--repeats", type=int, default=3, help="repeats per size (medians are reported)")
+    bench.add_argument("--warmup", type=float, default=1.0,
+                       help="simulated seconds run before the timed window, untimed (default 1.0: "
+                            "past the robots' first approach and contacts)")
     bench.add_argument("--out", type=Path, default=Path("bench.json"), metavar="FILE.json")
     bench.add_argument("--solvers", action="store_true",
                        help="instead: physics cost of CG and Newton in a jammed crowd (400 robots, "
@@ -320,7 +324,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
         return EXIT_OK
     if args.seconds <= 0 or args.repeats < 1:
         raise ScenarioError("--seconds must be > 0 and --repeats >= 1")
-    doc = run_bench(args.robots, args.seconds, args.repeats,
+    doc = run_bench(args.robots, args.seconds, args.repeats, warmup=args.warmup,
                     progress=lambda text: sys.stderr.write(text + "\n"))
     print(format_bench(doc))
     print(f"  wrote {write_bench(doc, args.out)}")

@@ -459,8 +459,9 @@ class Simulation:
                 d.qfrc_applied[idx.dof] = mass * accel
                 tock = clock()
                 spent["plant"] += tock - tick
-                if self.step_probe is not None:
+                if self.step_probe is not None:  # outside the loop's own timings
                     self.step_probe(m, d)
+                    tock = clock()
                 try:
                     mujoco.mj_step(m, d)
                 except mujoco.FatalError as err:  # e.g. the contact arena exhausted by a runaway

@@ -3,7 +3,10 @@ from __future__ import annotations
 import json
 import math
 
-from swarm_mj.bench import format_bench, run_bench, scaled_scenario, write_bench
+import numpy as np
+
+from swarm_mj.bench import FloorProbe, format_bench, run_bench, scaled_scenario, write_bench
+from swarm_mj.sim import Simulation
 
 
 def test_scaled_scenario_keeps_the_paper_density():
@@ -17,10 +20,26 @@ def test_bench_reports_ratios_to_the_floor(tmp_path):
     # Structure only: the numbers are machine-dependent and are never asserted against a threshold.
     doc = run_bench([12], seconds=0.05, repeats=1, warmup=0.02)
     row = doc["sizes"][0]
-    assert row["robots"] == 12 and row["steps"] == 25
+    assert row["robots"] == 12 and row["steps"] == 25  # the timed window only, not the warm-up
     assert all(
-        math.isfinite(row[k]) and row[k] > 0 for k in ("floor_s", "loop_s", "record_s", "loop_over_floor")
+        math.isfinite(row[k]) and row[k] > 0
+        for k in ("floor_s", "loop_s", "record_s", "loop_over_floor", "real_time_factor")
     )
+    assert row["loop_over_floor"] > 1  # the loop contains an mj_step of its own
     assert "12" in format_bench(doc)
     path = write_bench(doc, tmp_path / "b.json")
     assert json.loads(path.read_text())["versions"]["mujoco"]
+
+
+def test_floor_probe_steps_a_copy_and_leaves_the_run_unchanged():
+    # The probe must time the loop's own state (same contacts) without touching it: a probed run's
+    # trajectory equals an unprobed one bit for bit, and the probe's scratch state is one step ahead.
+    sc = scaled_scenario(30, 0.2)
+    plain = Simulation(sc).run()
+    sim = Simulation(sc)
+    probe = FloorProbe(sim.model, start=0.1)
+    sim.step_probe = probe
+    probed = sim.run()
+    np.testing.assert_array_equal(plain.positions, probed.positions)
+    assert probe.steps == 50  # 0.1 s of 2 ms steps, the warm-up not timed
+    np.testing.assert_allclose(probe.scratch.qpos, sim.data.qpos, atol=1e-12)
