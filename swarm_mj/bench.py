@@ -127,15 +127,15 @@ def bench_size(n: int, seconds: float, repeats: int, warmup: float) -> dict[str,
     Simulation(scenario)  # first build: compile (or load the cached model) and sample the start
     build_s = time.perf_counter() - t0
     rows, parts = [], []
+    whole = round((warmup + seconds) / scenario.simulation.timestep)  # physics steps of one run
     for _ in range(repeats):
         row, result = _measure(scenario, warmup)
         with tempfile.TemporaryDirectory() as tmp:
             t1 = time.process_time()
             write_rrd(result, Path(tmp) / "bench.rrd")
             # Recording covers the whole run; charge it per physics step of the whole run.
-            row["record_s"] = (time.process_time() - t1) / round((warmup + seconds) / scenario.simulation.timestep)
+            row["record_s"] = (time.process_time() - t1) / whole
         rows.append(row)
-        whole = round((warmup + seconds) / scenario.simulation.timestep)
         parts.append({k: v / whole for k, v in getattr(result, "timings", {}).items()})
 
     def median(key: str) -> float:
