@@ -9,14 +9,16 @@ metric as ``metric_<name>``, the geometry a figure needs (``walls`` as rows of c
 from __future__ import annotations
 
 import json
-import os
-import uuid
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
+
+from swarm_mj.atomic import atomic_path, temporary_sibling
+
+__all__ = ["SavedRun", "load_run", "save_run", "temporary_sibling"]  # temporary_sibling: moved to atomic
 
 if TYPE_CHECKING:
     from swarm_mj.sim import RunResult
@@ -89,11 +91,6 @@ class SavedRun:
         return dict(self.summary_data)
 
 
-def temporary_sibling(path: Path) -> Path:
-    """A fresh hidden name in ``path``'s folder, to write to before an atomic rename onto ``path``."""
-    return path.with_name(f".{path.name}.{os.getpid()}.{uuid.uuid4().hex[:8]}.tmp")
-
-
 def save_run(result: RunResult, path: str | Path) -> Path:
     """Write the run's arrays to ``path`` (an ``.npz``), atomically: a temporary file, then a rename.
 
@@ -115,15 +112,8 @@ def save_run(result: RunResult, path: str | Path) -> Path:
         message=np.str_(result.message),
         summary=np.str_(json.dumps(result.summary())),
     )
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = temporary_sibling(path)
-    try:
-        with open(tmp, "xb") as fh:
-            np.savez(fh, **arrays)
-        os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
+    with atomic_path(path) as tmp, open(tmp, "xb") as fh:
+        np.savez(fh, **arrays)
     return path
 
 

@@ -30,7 +30,7 @@ from typing import Any
 import mujoco
 import numpy as np
 
-from swarm_mj.arrays import temporary_sibling
+from swarm_mj.atomic import write_text
 from swarm_mj.config import InitialConfig, RegionConfig, RobotsConfig, Scenario, SimulationConfig
 from swarm_mj.sim import Simulation
 
@@ -171,9 +171,4 @@ def format_bench(doc: dict[str, Any]) -> str:
 
 
 def write_bench(doc: dict[str, Any], path: str | Path) -> Path:
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = temporary_sibling(path)
-    tmp.write_text(json.dumps(doc, indent=2))
-    os.replace(tmp, path)
-    return path
+    return write_text(path, json.dumps(doc, indent=2))

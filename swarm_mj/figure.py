@@ -10,7 +10,6 @@ Importing this module needs only numpy. :func:`draw_figure` needs matplotlib, an
 
 from __future__ import annotations
 
-import os
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -18,7 +17,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from swarm_mj.arrays import temporary_sibling
+from swarm_mj.atomic import atomic_path
 
 FloatArray = NDArray[np.float64]
 
@@ -206,15 +205,8 @@ def draw_figure(result: Any, path: str | Path, panel_times: Sequence[float] | No
         if getattr(scenario, "name", ""):
             fig.suptitle(scenario.name)
         fmt = path.suffix.lstrip(".").lower() or "png"
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = temporary_sibling(path)
-        try:
-            with open(tmp, "xb") as fh:
-                fig.savefig(fh, format=fmt, dpi=dpi)
-            os.replace(tmp, path)
-        except BaseException:
-            tmp.unlink(missing_ok=True)
-            raise
+        with atomic_path(path) as tmp, open(tmp, "xb") as fh:
+            fig.savefig(fh, format=fmt, dpi=dpi)
     finally:
         plt.close(fig)
     return path

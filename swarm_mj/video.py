@@ -9,14 +9,15 @@ size on screen.
 
 from __future__ import annotations
 
-import os
+import errno
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
-from swarm_mj.arrays import temporary_sibling
+from swarm_mj.atomic import atomic_path, captured_stderr, os_error_in, reason
 from swarm_mj.figure import INACTIVE_RGBA, WALL_RGBA, region_boundaries, run_colors
 
 FloatArray = NDArray[np.float64]
@@ -61,7 +62,7 @@ def write_video(result: Any, path: str | Path, fps: int = 20, speedup: float = 2
         ValueError: The run has no samples.
     """
     try:
-        import imageio_ffmpeg
+        import imageio_ffmpeg  # noqa: F401 - only whether it is installed
     except ImportError as exc:
         raise RuntimeError("the video needs imageio-ffmpeg: pip install 'swarm_mj[video]'") from exc
     times = np.asarray(result.times)
@@ -82,12 +83,7 @@ def write_video(result: Any, path: str | Path, fps: int = 20, speedup: float = 2
         row = np.round(FRAME_SIZE / 2 - (xy[..., 1] - centre[1]) * scale).astype(np.int64)
         return row, col
 
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = temporary_sibling(path).with_suffix(".mp4")
-    writer = imageio_ffmpeg.write_frames(str(tmp), (FRAME_SIZE, FRAME_SIZE), fps=fps, macro_block_size=16)
-    writer.send(None)  # start the encoder
-    try:
+    def frames() -> Iterator[NDArray[np.uint8]]:
         for k in samples:
             centre = result.ref_positions[k]
             frame = np.empty((FRAME_SIZE, FRAME_SIZE, 3), dtype=np.uint8)
@@ -105,11 +101,40 @@ def write_video(result: Any, path: str | Path, fps: int = 20, speedup: float = 2
             disc_rows = (rows[:, None] + disc[None, :, 0]).ravel()
             disc_cols = (cols[:, None] + disc[None, :, 1]).ravel()
             _stamp(frame, disc_rows, disc_cols, np.repeat(robot_rgb, len(disc), axis=0))
-            writer.send(np.ascontiguousarray(frame))
-        writer.close()
-        os.replace(tmp, path)
-    except BaseException:
-        writer.close()
-        tmp.unlink(missing_ok=True)
-        raise
+            yield frame
+
+    path = Path(path)
+    with atomic_path(path) as tmp:
+        _encode(frames(), tmp, fps)
     return path
+
+
+def _encode(frames: Iterator[NDArray[np.uint8]], path: Path, fps: int) -> None:
+    """Pipe RGB frames into the ffmpeg that imageio-ffmpeg ships, as H.264 in an MP4 at ``path``.
+
+    ffmpeg reports a failed write (a full disk) only in its own log, and imageio-ffmpeg does not
+    check its exit status; its log is therefore collected, and any error in it raised as an OSError.
+    """
+    import imageio_ffmpeg
+
+    with captured_stderr() as log:
+        # "-f mp4": the temporary name ends in .tmp, from which ffmpeg cannot guess the format.
+        writer = imageio_ffmpeg.write_frames(str(path), (FRAME_SIZE, FRAME_SIZE), fps=fps,
+                                             macro_block_size=16, ffmpeg_log_level="error",
+                                             output_params=["-f", "mp4"])
+        writer.send(None)  # start the encoder
+        try:
+            for frame in frames:
+                writer.send(np.ascontiguousarray(frame))
+        except OSError as err:  # ffmpeg stopped reading: its log says why
+            failure: OSError | None = err
+        else:
+            failure = None
+        finally:
+            writer.close()  # waits for ffmpeg to finish the file
+    if failure is not None or log.text.strip():
+        found = os_error_in(log.text)
+        if found is not None:
+            raise found
+        lines = log.text.strip().splitlines() or [reason(failure or OSError("ffmpeg failed"))]
+        raise OSError(errno.EIO, f"ffmpeg: {lines[-1]}")

@@ -3,6 +3,7 @@ from __future__ import annotations
 import pytest
 
 from swarm_mj import parse_scenario
+from swarm_mj.atomic import temporaries
 from swarm_mj.sim import Simulation
 
 imageio_ffmpeg = pytest.importorskip("imageio_ffmpeg")
@@ -25,4 +26,4 @@ def test_video_has_one_frame_per_sample_interval(tmp_path):
     frames, seconds = imageio_ffmpeg.count_frames_and_secs(str(path))
     assert frames == 21  # t = 0, 0.1, ..., 2.0 s at 10 frames per simulated second
     assert seconds == pytest.approx(2.1, abs=0.11)
-    assert not list(tmp_path.glob(".*tmp*"))  # written atomically
+    assert temporaries(tmp_path) == [] and [p.name for p in tmp_path.iterdir()] == ["run.mp4"]
