@@ -14,6 +14,7 @@ Names are systematic: ``robot{i}`` (body), ``robot{i}/x`` and ``robot{i}/y`` (jo
 from __future__ import annotations
 
 import hashlib
+import json
 import os
 from dataclasses import dataclass
 from pathlib import Path
@@ -22,6 +23,7 @@ import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
+from swarm_mj.atomic import atomic_path, write_text
 from swarm_mj.config import Scenario
 from swarm_mj.initial import sample_initial_state
 
@@ -111,28 +113,75 @@ def _cache_key(scenario: Scenario) -> str:
     return hashlib.sha256(repr(parts).encode()).hexdigest()[:20]
 
 
-def cache_dir() -> Path:
-    """Where compiled models are cached: $SWARM_MJ_CACHE, else ~/.cache/swarm_mj."""
-    return Path(os.environ.get("SWARM_MJ_CACHE") or Path.home() / ".cache" / "swarm_mj")
+CACHE_OFF = "off"  # SWARM_MJ_CACHE=off: compile every time, read and write no cache
+
+
+def cache_dir() -> Path | None:
+    """Where compiled models are cached: $SWARM_MJ_CACHE, else ~/.cache/swarm_mj; None when the
+    variable is ``off``."""
+    setting = os.environ.get("SWARM_MJ_CACHE", "")
+    if setting.strip().lower() == CACHE_OFF:
+        return None
+    return Path(setting or Path.home() / ".cache" / "swarm_mj")
+
+
+def _versions() -> dict[str, object]:
+    from swarm_mj import __version__
+
+    return {"cache_format": CACHE_FORMAT, "mujoco": mujoco.__version__, "swarm_mj": __version__}
+
+
+def _load_cached(path: Path, key: str) -> mujoco.MjModel | None:
+    """The cached model at ``path`` if its entry checks out, else None (missing, stale or corrupt).
+
+    An entry is the MJB file and a JSON sidecar with its SHA-256, its size, the cache key and the
+    versions that wrote it. The model is loaded from the very bytes that were hashed.
+    """
+    try:
+        meta = json.loads(path.with_suffix(".json").read_text())
+        data = path.read_bytes()
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError):
+        return None
+    expected = {**_versions(), "key": key, "bytes": len(data), "sha256": hashlib.sha256(data).hexdigest()}
+    if not isinstance(meta, dict) or meta != expected:
+        return None
+    try:
+        return mujoco.MjModel.from_binary_path(path.name, {path.name: data})
+    except ValueError:
+        return None
+
+
+def _store_cached(model: mujoco.MjModel, path: Path, key: str) -> None:
+    """Write a cache entry: the MJB first, then the sidecar that vouches for it (both atomically)."""
+    with atomic_path(path) as tmp:
+        mujoco.mj_saveModel(model, str(tmp), None)
+    data = path.read_bytes()
+    meta = {**_versions(), "key": key, "bytes": len(data), "sha256": hashlib.sha256(data).hexdigest()}
+    write_text(path.with_suffix(".json"), json.dumps(meta, indent=1))
 
 
 def compiled_model(scenario: Scenario) -> mujoco.MjModel:
-    """The compiled model for a run. Large swarms are cached as MJB files, because building the spec
-    is quadratic in bodies in MuJoCo 4.0 (about 2.6 s at 5,000 robots) while loading takes
-    milliseconds; a cache that cannot be written is skipped."""
-    if scenario.robots.count < LARGE_SWARM:
+    """The compiled model for a run.
+
+    Large swarms are cached as MJB files, because building the spec is quadratic in bodies in
+    MuJoCo 4.0 (about 2.6 s at 5,000 robots) while loading takes milliseconds. An entry is loaded only
+    if its content hash and the mujoco and swarm_mj versions that wrote it match (see
+    :func:`_load_cached`); otherwise the model is compiled again and the entry rewritten. A cache
+    that cannot be written is skipped; ``SWARM_MJ_CACHE=off`` turns it off.
+    """
+    folder = cache_dir()
+    if scenario.robots.count < LARGE_SWARM or folder is None:
         return build_spec(scenario, keyframe=False).compile()
-    path = cache_dir() / f"{_cache_key(scenario)}.mjb"
-    if path.is_file():
-        return mujoco.MjModel.from_binary_path(str(path))
+    key = _cache_key(scenario)
+    path = folder / f"{key}.mjb"
+    cached = _load_cached(path, key)
+    if cached is not None:
+        return cached
     model = build_spec(scenario, keyframe=False).compile()
     try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-        mujoco.mj_saveModel(model, str(tmp), None)
-        tmp.replace(path)
+        _store_cached(model, path, key)
     except OSError:
-        pass  # a read-only home is no reason to fail a run
+        pass  # a read-only or full home is no reason to fail a run
     return model
 
 
@@ -186,9 +235,4 @@ def model_xml(scenario: Scenario) -> str:
 
 
 def write_model(scenario: Scenario, path: str | Path) -> Path:
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(model_xml(scenario))
-    tmp.replace(path)
-    return path
+    return write_text(path, model_xml(scenario))

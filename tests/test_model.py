@@ -87,3 +87,70 @@ def test_large_models_are_cached_and_the_cached_one_runs_the_same(tmp_path, monk
     other = scaled_scenario(LARGE_SWARM + 1, 0.05)
     compiled_model(other)
     assert len(list(tmp_path.glob("*.mjb"))) == 2  # another model, another file
+
+
+@pytest.fixture
+def small_cache(tmp_path, monkeypatch):
+    """A cache in tmp_path that serves swarms from 3 robots, so that the tests compile small models."""
+    from swarm_mj import model
+
+    monkeypatch.setenv("SWARM_MJ_CACHE", str(tmp_path))
+    monkeypatch.setattr(model, "LARGE_SWARM", 3)
+    return tmp_path
+
+
+def test_a_cache_entry_is_its_model_and_a_sidecar_that_vouches_for_it(small_cache):
+    import hashlib
+    import json
+
+    from swarm_mj import __version__
+    from swarm_mj.model import compiled_model
+
+    sc = parse_scenario(WALLED, "w.yaml")
+    fresh = compiled_model(sc)
+    (mjb,) = small_cache.glob("*.mjb")
+    meta = json.loads(mjb.with_suffix(".json").read_text())
+    assert meta["sha256"] == hashlib.sha256(mjb.read_bytes()).hexdigest()
+    assert meta["mujoco"] == mujoco.__version__ and meta["swarm_mj"] == __version__
+    assert compiled_model(sc).nbody == fresh.nbody == 3 + 1 + 1  # robots, wall, world
+
+
+@pytest.mark.parametrize("damage", ["another model", "truncated", "flipped byte", "no sidecar",
+                                    "other mujoco", "other swarm_mj"])
+def test_a_damaged_or_stale_entry_is_rebuilt_not_loaded(small_cache, damage):
+    import json
+
+    from swarm_mj.model import compiled_model
+
+    sc = parse_scenario(WALLED, "w.yaml")
+    fresh = compiled_model(sc)
+    (mjb,) = small_cache.glob("*.mjb")
+    sidecar = mjb.with_suffix(".json")
+    good = mjb.read_bytes()
+    if damage == "another model":  # a valid MJB of a different model, with the old sidecar
+        other = build_spec(parse_scenario(WALLED.replace("count: 3", "count: 5"), "w.yaml"), keyframe=False)
+        mujoco.mj_saveModel(other.compile(), str(mjb), None)
+    elif damage == "truncated":
+        mjb.write_bytes(good[: len(good) // 2])
+    elif damage == "flipped byte":
+        mjb.write_bytes(good[:100] + bytes([good[100] ^ 0xFF]) + good[101:])
+    elif damage == "no sidecar":
+        sidecar.unlink()
+    else:
+        meta = json.loads(sidecar.read_text())
+        meta["mujoco" if damage == "other mujoco" else "swarm_mj"] = "0.0.1"
+        sidecar.write_text(json.dumps(meta))
+    again = compiled_model(sc)
+    assert again.nbody == fresh.nbody and again.nu == fresh.nu
+    np.testing.assert_array_equal(again.geom_size, fresh.geom_size)
+    assert mjb.read_bytes() == good  # the entry was written again, whole
+    assert json.loads(sidecar.read_text())["swarm_mj"] != "0.0.1"
+
+
+def test_the_cache_can_be_turned_off(small_cache, monkeypatch):
+    from swarm_mj.model import compiled_model
+
+    monkeypatch.setenv("SWARM_MJ_CACHE", "off")
+    assert compiled_model(parse_scenario(WALLED, "w.yaml")).nbody == 5
+    assert list(small_cache.iterdir()) == []
+    assert not (Path.cwd() / "off").exists()
