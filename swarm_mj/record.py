@@ -29,8 +29,9 @@ rows with ``log_time``, and none of it can be seeded or switched off from the SD
 
 from __future__ import annotations
 
+import errno
 import inspect
-import os
+import sys
 import uuid
 from collections.abc import Callable
 from importlib import metadata
@@ -44,7 +45,7 @@ import rerun.blueprint as rrb
 import yaml
 from numpy.typing import NDArray
 
-from swarm_mj.arrays import temporary_sibling
+from swarm_mj.atomic import atomic_path, captured_stderr, os_error_in, reason
 from swarm_mj.figure import (
     BOUNDARY_POINTS,
     INACTIVE_RGBA,
@@ -275,9 +276,16 @@ def _log_series(rec: rr.RecordingStream, result: RunResult, idx: NDArray[np.intp
     _send_blocks(rec, paths.region, t, curves.shape[1] * 8 * (BOUNDARY_POINTS + 1), region_block)
 
     for name, series in result.metrics.items():
-        values = np.asarray(series, dtype=np.float64)[idx]
-        _send_blocks(rec, f"{paths.metrics}/{name}", t, 8,
-                     lambda b, v=values: rr.Scalars.columns(scalars=v[b]))
+        values = np.asarray(series, dtype=np.float64)[idx]  # (S,)
+        # An undefined sample (NaN: no robot alive, no merge yet) is logged as an empty batch, which
+        # clears the series there (a gap in the plot) and, unlike NaN, compares equal to itself, so
+        # `rerun rrd compare` of two runs with the same inputs finds them equal.
+        defined = np.isfinite(values)
+
+        def scalar_block(b: slice, v: NDArray[np.float64] = values, ok: NDArray[np.bool_] = defined) -> Any:
+            return rr.Scalars.columns(scalars=v[b][ok[b]]).partition(ok[b].astype(np.int64))
+
+        _send_blocks(rec, f"{paths.metrics}/{name}", t, 8, scalar_block)
 
 
 def _log_event(rec: rr.RecordingStream, result: RunResult, paths: EntityPaths = DEFAULT_PATHS) -> None:
@@ -297,30 +305,36 @@ def _write(path: str | Path, rec_id: str, name: str, layout: rrb.Blueprint,
     if record_every < 1:
         raise ValueError(f"record_every must be >= 1, got {record_every!r}")
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = temporary_sibling(path)
-    # send_properties=False: the default properties carry the wall-clock start time.
-    rec = rr.RecordingStream(APPLICATION_ID, recording_id=rec_id, send_properties=False)
-    done = False
-    try:
-        rec.set_log_time_enabled(False)
-        rec.set_log_tick_enabled(False)
-        rec.save(tmp, default_blueprint=layout)
-        rec.send_recording_name(name)
-        for result, paths, label in runs:
-            idx = _sample_indices(len(result.times), record_every)
-            _log_static(rec, result, len(idx), record_every, paths, label)
-            if len(idx):
-                _log_series(rec, result, idx, paths)
-            _log_event(rec, result, paths)
-        rec.flush()
-        done = True
-    finally:
-        rec.disconnect()
-        if done:
-            os.replace(tmp, path)
-        else:
-            tmp.unlink(missing_ok=True)
+    with atomic_path(path) as tmp:
+        # rerun's file sink runs in a native thread: a failed write (a full disk) surfaces as its log
+        # lines on fd 2 and, at best, a RuntimeError from flush. Gather both into one OSError.
+        with captured_stderr() as log:
+            # send_properties=False: the default properties carry the wall-clock start time.
+            rec = rr.RecordingStream(APPLICATION_ID, recording_id=rec_id, send_properties=False)
+            sink_error: RuntimeError | None = None
+            try:
+                rec.set_log_time_enabled(False)
+                rec.set_log_tick_enabled(False)
+                rec.save(tmp, default_blueprint=layout)
+                rec.send_recording_name(name)
+                for result, paths, label in runs:
+                    idx = _sample_indices(len(result.times), record_every)
+                    _log_static(rec, result, len(idx), record_every, paths, label)
+                    if len(idx):
+                        _log_series(rec, result, idx, paths)
+                    _log_event(rec, result, paths)
+                try:
+                    rec.flush()
+                except RuntimeError as err:  # "File-writer thread shut down prematurely"
+                    sink_error = err
+            finally:
+                rec.disconnect()
+        sink_failed = sink_error is not None or any(
+            marker in log.text for marker in ("file_sink", "Failed to write", "Failed to flush"))
+        if sink_failed:
+            raise os_error_in(log.text) or OSError(errno.EIO, reason(sink_error or RuntimeError(log.text)))
+        if log.text:
+            sys.stderr.write(log.text)  # warnings of a write that succeeded
     return path
 
 

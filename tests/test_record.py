@@ -3,6 +3,9 @@
 from __future__ import annotations
 
 import dataclasses
+import shutil
+import subprocess
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -14,6 +17,7 @@ from fixture_texts import ring_run
 from rerun.chunk import RrdReader
 
 from swarm_mj import parse_scenario
+from swarm_mj.atomic import temporaries
 from swarm_mj.expectations import METRICS
 from swarm_mj.record import (
     APPLICATION_ID,
@@ -145,9 +149,17 @@ def test_region_boundary_follows_the_schedule(rrd: Path, result: RunResult) -> N
 
 
 def test_metrics_match_the_run(rrd: Path, result: RunResult) -> None:
+    undefined = 0
     for name, series in result.metrics.items():
-        _, values = _column(rrd, f"metrics/{name}", "Scalars:scalars")
-        np.testing.assert_array_equal(np.asarray(values).reshape(-1), series)
+        times, values = _column(rrd, f"metrics/{name}", "Scalars:scalars")
+        np.testing.assert_allclose(times, result.times, atol=1e-9, err_msg=name)  # one row per sample
+        defined = np.isfinite(series)
+        undefined += int(np.count_nonzero(~defined))
+        # an undefined (NaN) sample is an empty row: the series is cleared there
+        assert [len(v) for v in values] == defined.astype(int).tolist(), name
+        logged = np.array([x for v in values for x in v], dtype=np.float64)
+        np.testing.assert_array_equal(logged, series[defined], err_msg=name)
+    assert undefined > 0  # this run has undefined samples (no merge: merge_time), so the NaN path is tested
 
 
 def test_static_texts_and_walls(rrd: Path, result: RunResult) -> None:
@@ -186,7 +198,22 @@ def test_write_is_atomic_and_leaves_no_temporary_files(result: RunResult, tmp_pa
     path.write_bytes(b"old")
     write_rrd(result, path)
     assert [p.name for p in path.parent.iterdir()] == ["run.rrd"]
+    assert temporaries(path.parent) == []
     assert RrdReader(path).recordings()
+
+
+def test_two_recordings_of_one_run_compare_equal_with_the_rerun_cli(result: RunResult, tmp_path: Path,
+                                                                    rrd: Path) -> None:
+    """`rerun rrd compare` exits 0 for two runs with the same inputs (it failed on all-NaN series)."""
+    cli = shutil.which("rerun", path=str(Path(sys.executable).parent)) or shutil.which("rerun")
+    if cli is None:
+        pytest.skip("no rerun command-line tool next to this Python")
+    again = Simulation(parse_scenario(TEXT, "t.yaml"), dynamics="ideal").run()
+    assert any(np.isnan(v).all() for v in again.metrics.values())  # the case that used to differ
+    other = write_rrd(again, tmp_path / "again.rrd")
+    done = subprocess.run([cli, "rrd", "compare", str(rrd), str(other)], capture_output=True, text=True,
+                          timeout=120)
+    assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
 
 
 def test_interrupted_run_is_readable_and_says_why(tmp_path: Path) -> None:
