@@ -45,7 +45,7 @@ def test_sweep_is_the_product_resumable_and_equal_across_workers(tmp_path):
     one, two = tmp_path / "one.csv", tmp_path / "two.csv"
     assert sweep(TEXT, "t.yaml", grid, [0, 1], ["contact", "ideal"], one, workers=1) == (16, 0, 0)
     assert sweep(TEXT, "t.yaml", grid, [0, 1], ["contact", "ideal"], two, workers=2)[0] == 16
-    key = lambda r: (r["controller.k_v"], r["robots.radius"], r["seed"], r["dynamics"])  # noqa: E731
+    key = lambda r: (r["controller_k_v"], r["robots_radius"], r["seed"], r["dynamics"])  # noqa: E731
     strip = lambda r: {k: v for k, v in r.items() if k != "wall_time"}  # noqa: E731
     rows_one = sorted(_rows(one), key=key)
     assert [strip(r) for r in rows_one] == [strip(r) for r in sorted(_rows(two), key=key)]
@@ -66,7 +66,7 @@ def test_sweep_through_ray_equals_the_local_run(tmp_path):
         sweep(TEXT, "t.yaml", grid, [0, 1], ["ideal"], remote, ray_address="local")
     finally:
         ray.shutdown()
-    key = lambda r: (r["controller.k_v"], r["seed"])  # noqa: E731
+    key = lambda r: (r["controller_k_v"], r["seed"])  # noqa: E731
     strip = lambda r: {k: v for k, v in r.items() if k != "wall_time"}  # noqa: E731
     assert [strip(r) for r in sorted(_rows(local), key=key)] == [
         strip(r) for r in sorted(_rows(remote), key=key)
@@ -86,3 +86,131 @@ def test_an_interrupted_row_is_run_again_on_resume(tmp_path):
     after = _rows(out)
     assert sorted(r["seed"] for r in after) == ["0", "1"]  # the interrupted row was replaced
     assert all(r["status"] == "completed" for r in after)
+
+
+def test_column_names_are_snake_case():
+    from swarm_mj.sweep import column_name
+
+    assert column_name("inside_fraction >= 0.95 at t=6") == "inside_fraction_ge_0_95_at_t_6"
+    assert column_name("min_distance > 0.4 after t=2") == "min_distance_gt_0_4_after_t_2"
+    assert column_name("robot_wall_contacts == 0 always") == "robot_wall_contacts_eq_0_always"
+    assert column_name("x <= -1.5 at the end") == "x_le_neg_1_5_at_the_end"
+    assert column_name("controller.k_v") == "controller_k_v"
+
+
+def test_the_table_is_tidy_sorted_and_one_call_from_python(tmp_path):
+    import re
+
+    from swarm_mj.sweep import load_sweep
+
+    out = tmp_path / "s.csv"
+    grid = {"controller.k_v": ["10.0", "8.0"]}
+    sweep(TEXT, "t.yaml", grid, [1, 0], ["ideal", "contact"], out, workers=2)
+    header = out.read_text().splitlines()[0].split(",")
+    assert all(re.fullmatch(r"[a-z][a-z0-9_]*", name) for name in header), header
+    assert header[:4] == ["scenario", "controller_k_v", "seed", "dynamics"]
+    assert "check_min_distance_gt_0_4_always" in header and "worst_min_distance_gt_0_4_always" in header
+    records = load_sweep(out)
+    assert [(r["controller_k_v"], r["seed"], r["dynamics"]) for r in records] == [
+        (k, s, d) for k in (8.0, 10.0) for s in (0, 1) for d in ("contact", "ideal")]
+    first = records[0]
+    assert first["scenario"] == "t" and first["passed"] is True and first["status"] == "completed"
+    assert first["check_min_distance_gt_0_4_always"] is True
+    assert first["worst_min_distance_gt_0_4_always"] == first["min_distance"]  # worst over the run
+    assert isinstance(first["wall_time"], float) and first["merge_time"] is None
+
+
+def test_load_sweep_frame_is_a_dataframe(tmp_path):
+    pd = pytest.importorskip("pandas")
+    from swarm_mj.sweep import load_sweep, load_sweep_frame
+
+    out = tmp_path / "s.csv"
+    sweep(TEXT, "t.yaml", {}, [0, 1], ["ideal"], out, workers=1)
+    frame = load_sweep_frame(out)
+    assert isinstance(frame, pd.DataFrame) and list(frame["seed"]) == [0, 1]
+    assert frame.to_dict("records")[0]["scenario"] == load_sweep(out)[0]["scenario"]
+
+
+@pytest.fixture
+def three_rows(tmp_path):
+    out = tmp_path / "s.csv"
+    assert sweep(TEXT, "t.yaml", {}, [0, 1, 2], ["ideal"], out, workers=1) == (3, 0, 0)
+    return out
+
+
+@pytest.mark.parametrize("cut", ["half the last line", "inside the last field"])
+def test_a_cut_last_line_is_dropped_and_run_again_never_glued(three_rows, cut):
+    from swarm_mj.atomic import temporaries
+    from swarm_mj.sweep import load_sweep, read_table
+
+    data = three_rows.read_bytes()
+    whole = data.rstrip(b"\n").rsplit(b"\n", 1)[0] + b"\n"  # the file without its last row
+    last = data[len(whole):]
+    keep = len(last) // 2 if cut == "half the last line" else len(last) - 2  # "-2": newline and a digit
+    three_rows.write_bytes(whole + last[:keep])
+    table = read_table(three_rows)
+    assert table.cut is not None and len(table.rows) == 2 and table.bad == []
+    messages = []
+    assert sweep(TEXT, "t.yaml", {}, [0, 1, 2], ["ideal"], three_rows, workers=1,
+                 progress=messages.append)[:3] == (1, 0, 2)
+    assert any("was cut short" in m for m in messages)
+    lines = three_rows.read_text().splitlines()
+    assert len(lines) == 4 and read_table(three_rows).bad == []  # header and three whole rows, none glued
+    strip = lambda r: {k: v for k, v in r.items() if k != "wall_time"}  # noqa: E731
+    again = load_sweep(three_rows)
+    assert [r["seed"] for r in again] == [0, 1, 2]
+    three_rows.write_bytes(data)
+    assert [strip(r) for r in again] == [strip(r) for r in load_sweep(three_rows)]  # the same rows
+    three_rows.write_bytes(whole + last[:keep])  # and nothing of the cut line was kept
+    assert temporaries(three_rows.parent) == []
+
+
+def test_garbage_lines_are_refused_never_counted(three_rows, capsys):
+    from swarm_mj.cli import main
+    from swarm_mj.sweep import load_sweep
+
+    before = three_rows.read_bytes()
+    three_rows.write_bytes(before + b"garbage that is no row\n1,2,3\n")
+    with pytest.raises(ScenarioError, match=r"line 5 is not a row of this sweep \(1 fields.*nor are 1 other"):
+        sweep(TEXT, "t.yaml", {}, [0, 1, 2, 3], ["ideal"], three_rows, workers=1)
+    with pytest.raises(ScenarioError, match="line 5 is not a row"):
+        summarize(three_rows)
+    with pytest.raises(ScenarioError, match="line 5 is not a row"):
+        load_sweep(three_rows)
+    assert main(["sweep", "--summarize", str(three_rows)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "line 5 is not a row of this sweep" in err
+    assert three_rows.read_bytes() == before + b"garbage that is no row\n1,2,3\n"  # nothing lost
+    three_rows.write_bytes(before)
+    assert summarize(three_rows).startswith("3 runs;")
+
+
+@pytest.mark.parametrize("bad", ["passed=maybe", "seed=x", "dynamics=fast", "status=??", "metric=abc",
+                                 "check=1"])
+def test_a_row_with_a_value_of_the_wrong_kind_is_not_a_row(three_rows, bad):
+    rows = _rows(three_rows)
+    column = {"passed": "passed", "seed": "seed", "dynamics": "dynamics", "status": "status",
+              "metric": "min_distance", "check": "check_min_distance_gt_0_4_always"}[bad.split("=")[0]]
+    rows[1][column] = bad.split("=")[1]
+    with open(three_rows, "w", newline="") as fh:
+        writer = csv.DictWriter(fh, fieldnames=list(rows[0]), lineterminator="\n")
+        writer.writeheader()
+        writer.writerows(rows)
+    with pytest.raises(ScenarioError, match=f"line 3 is not a row of this sweep \\({column}"):
+        summarize(three_rows)
+
+
+def test_foreign_and_old_csvs_are_refused(tmp_path):
+    foreign = tmp_path / "f.csv"
+    foreign.write_text("a,b\n1,2\n")
+    with pytest.raises(ScenarioError, match="not a sweep CSV"):
+        summarize(foreign)
+    old = tmp_path / "old.csv"
+    old.write_text("seed,dynamics,status,passed,error,wall_time,check: x > 1 always\n"
+                   "0,ideal,completed,True,,1,True\n")
+    with pytest.raises(ScenarioError, match="before the columns were renamed"):
+        sweep(TEXT, "t.yaml", {}, [0], ["ideal"], old, workers=1)
+    binary = tmp_path / "b.csv"
+    binary.write_bytes(b"\xff\xfe\x00garbage")
+    with pytest.raises(ScenarioError, match="not UTF-8"):
+        summarize(binary)
