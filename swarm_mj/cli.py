@@ -6,6 +6,7 @@ Exit codes: 0 success, 1 an expectation failed or the run diverged / was interru
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import json
 import os
 import signal
@@ -16,6 +17,7 @@ from pathlib import Path
 from types import FrameType
 from typing import TYPE_CHECKING
 
+from swarm_mj.atomic import OutputsNotWritten, output_problem, reason, write_text
 from swarm_mj.config import SCENARIO_DIR, Scenario, ScenarioError, load_scenario, scenario_path
 
 if TYPE_CHECKING:
@@ -176,10 +178,29 @@ def _progress(name: str, dynamics: str):  # type: ignore[no-untyped-def]
 
 def _write_json(path: Path, doc: object) -> None:
     """Write atomically: a crash never leaves a half-written summary under the final name."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    tmp.write_text(json.dumps(doc, indent=2))
-    tmp.replace(path)
+    write_text(path, json.dumps(doc, indent=2))
+
+
+def _check_outputs(*outputs: tuple[str, Path | None], directory: bool = False) -> None:
+    """Refuse, before any simulation, an output that cannot be written: a read-only folder, a folder
+    given as the file, a path under a regular file, one file named by two flags."""
+    seen: dict[Path, str] = {}
+    for flag, path in outputs:
+        if path is None:
+            continue
+        problem = output_problem(path, directory=directory)
+        if problem:
+            raise ScenarioError(f"{flag} {path}: {problem}")
+        key = path.resolve()
+        if key in seen:
+            raise ScenarioError(f"{flag} {path}: the same file as {seen[key]}; give each output its own")
+        seen[key] = flag
+
+
+def _write_failed(flag: str, path: Path, err: BaseException, others: bool = True) -> None:
+    """The one line that reports an output that could not be written."""
+    kept = "; the other outputs are kept" if others else ""
+    print(f"swarm-mj: error: {flag} {path}: not written ({reason(err)}){kept}", file=sys.stderr)
 
 
 def _overrides(pairs: list[str]) -> dict[str, str]:
@@ -196,6 +217,14 @@ def cmd_run(args: argparse.Namespace) -> int:
     scenario = load_scenario(scenario_path(args.scenario), _overrides(args.overrides))
     if args.duration is not None and not args.duration > 0:
         raise ScenarioError(f"--duration: {args.duration!r} must be a positive number of seconds")
+    if args.record_every < 1:
+        raise ScenarioError(f"--record-every: {args.record_every} must be >= 1")
+    _check_outputs(("--summary", args.summary), ("--rrd", args.rrd), ("--save", args.save),
+                   ("--figure", args.figure), ("--video", args.video))
+    for flag, path, module, extra in (("--figure", args.figure, "matplotlib", "plot"),
+                                      ("--video", args.video, "imageio_ffmpeg", "video")):
+        if path is not None and importlib.util.find_spec(module) is None:
+            raise ScenarioError(f"{flag}: needs {module}: pip install 'swarm_mj[{extra}]'")
     if args.seeds:
         return _run_seeds(args, scenario)
     return _run_one(args, scenario)
@@ -226,7 +255,11 @@ def _run_seeds(args: argparse.Namespace, scenario: Scenario) -> int:
     passed = sum(r[-1] == "PASS" for r in rows)
     print(f"{passed}/{len(rows)} seeds passed")
     if args.summary:
-        _write_json(args.summary, summaries)
+        try:
+            _write_json(args.summary, summaries)
+        except OSError as err:
+            _write_failed("--summary", args.summary, err, others=False)
+            return EXIT_FAILED
     return EXIT_OK if passed == len(rows) else EXIT_FAILED
 
 
@@ -237,7 +270,7 @@ def _run_one(args: argparse.Namespace, scenario: Scenario) -> int:
     sc = sim.scenario
     progress = None if args.quiet else _progress(sc.name, sc.simulation.dynamics)
     result = sim.run(progress=progress)
-    _write_outputs(args, result)
+    outputs_ok = _write_outputs(args, result)
     print(f"{sc.name}  seed={sc.seed}  dynamics={sc.simulation.dynamics}  status={result.status}  "
           f"simulated={result.times[-1] if len(result.times) else 0:.2f} s  wall={result.wall_time:.1f} s")
     if result.message:
@@ -250,9 +283,13 @@ def _run_one(args: argparse.Namespace, scenario: Scenario) -> int:
             observed = f"{c.observed:.4g} at t={c.observed_time:.2f} s"
         print(f"  {'PASS' if c.passed else 'FAIL'}  {c.expectation.text:<{width}}  worst: {observed}")
     if args.summary:
-        _write_json(args.summary, _summary(result, args))
+        try:
+            _write_json(args.summary, _summary(result, args))
+        except OSError as err:
+            _write_failed("--summary", args.summary, err)
+            outputs_ok = False
     print("PASSED" if result.passed else "FAILED")
-    return EXIT_OK if result.passed else EXIT_FAILED
+    return EXIT_OK if result.passed and outputs_ok else EXIT_FAILED
 
 
 def _summary(result: RunResult, args: argparse.Namespace) -> dict[str, object]:
@@ -269,6 +306,9 @@ def cmd_compare(args: argparse.Namespace) -> int:
     scenario = load_scenario(scenario_path(args.scenario), _overrides(args.overrides))
     if args.record_every < 1:
         raise ScenarioError(f"--record-every: {args.record_every} must be >= 1")
+    _check_outputs(("--out", args.out), directory=True)
+    _check_outputs(*((f"--out {args.out}:", args.out / name) for name in
+                     ("table.csv", "table.json", "compare.rrd", "metrics.png")))
 
     def progress(text: str) -> None:
         if not args.quiet:
@@ -278,7 +318,15 @@ def cmd_compare(args: argparse.Namespace) -> int:
     print(f"{scenario.name}: contact vs ideal over seeds {args.seeds[0]}-{args.seeds[-1]} "
           f"({len(args.seeds)} seeds; mean ± standard deviation)")
     print(format_table(result))
-    for path in write_outputs(result, args.out, args.record_every):
+    try:
+        written = write_outputs(result, args.out, args.record_every)
+    except OutputsNotWritten as err:
+        for path in err.written:
+            print(f"  wrote {path}")
+        for path, why in err.failed:
+            print(f"swarm-mj: error: --out {args.out}: {path.name} not written ({why})", file=sys.stderr)
+        return EXIT_FAILED
+    for path in written:
         print(f"  wrote {path}")
     return EXIT_OK
 
@@ -289,6 +337,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     if args.summarize:
         if not args.summarize.is_file():
             raise ScenarioError(f"{args.summarize}: no such sweep CSV")
+        _check_outputs(("--plot", args.plot))
         print(summarize(args.summarize, args.metric, args.plot_param, args.plot))
         return EXIT_OK
     if not args.scenario:
@@ -301,11 +350,17 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         raise ScenarioError(f"--workers {args.workers}: must be >= 1")
     path = scenario_path(args.scenario)
     load_scenario(path)  # the file's own errors first, with their lines
+    _check_outputs(("--out", args.out))
     text = path.read_text()
     grid = parse_grid(args.grid)
     report = None if args.quiet else (lambda line: sys.stderr.write(line + "\n"))
-    done, failed, skipped = sweep(text, str(path), grid, args.seeds, dynamics, args.out,
-                                  args.workers, args.ray, report)
+    try:
+        done, failed, skipped = sweep(text, str(path), grid, args.seeds, dynamics, args.out,
+                                      args.workers, args.ray, report)
+    except OSError as err:
+        print(f"swarm-mj: error: --out {args.out}: not written ({reason(err)}); the rows before it are "
+              "kept: run the same command again to resume", file=sys.stderr)
+        return EXIT_FAILED
     print(f"{done} runs done now, {skipped} already in {args.out}, {failed} failed or not passed")
     return EXIT_OK
 
@@ -320,10 +375,15 @@ def cmd_bench(args: argparse.Namespace) -> int:
         return EXIT_OK
     if args.seconds <= 0 or args.repeats < 1:
         raise ScenarioError("--seconds must be > 0 and --repeats >= 1")
+    _check_outputs(("--out", args.out))
     doc = run_bench(args.robots, args.seconds, args.repeats,
                     progress=lambda text: sys.stderr.write(text + "\n"))
     print(format_bench(doc))
-    print(f"  wrote {write_bench(doc, args.out)}")
+    try:
+        print(f"  wrote {write_bench(doc, args.out)}")
+    except OSError as err:
+        _write_failed("--out", args.out, err, others=False)
+        return EXIT_FAILED
     return EXIT_OK
 
 
@@ -362,36 +422,53 @@ def cmd_rerun_from(args: argparse.Namespace) -> int:
     return EXIT_OK if same == len(docs) else EXIT_FAILED
 
 
-def _write_outputs(args: argparse.Namespace, result: RunResult) -> None:
-    """Everything asked for is written even when the run diverged or was interrupted."""
-    if args.save:
+def _write_outputs(args: argparse.Namespace, result: RunResult) -> bool:
+    """Everything asked for is written even when the run diverged or was interrupted, and each
+    output on its own: one that fails (a full disk) is reported in one line and the others are
+    still written. Returns whether all were written."""
+    def save(path: Path) -> Path:
         from swarm_mj.arrays import save_run
 
-        print(f"  saved arrays to {save_run(result, args.save)}")
-    if args.rrd:
-        from swarm_mj.record import write_rrd
+        return save_run(result, path)
 
-        if args.record_every < 1:
-            raise ScenarioError(f"--record-every: {args.record_every} must be >= 1")
-        print(f"  wrote recording {write_rrd(result, args.rrd, args.record_every)}")
-    if args.figure:
+    def rrd(path: Path) -> Path:
+        from swarm_mj.record import write_rrd  # imports rerun: only when asked for
+
+        return write_rrd(result, path, args.record_every)
+
+    def figure(path: Path) -> Path:
         from swarm_mj.figure import draw_figure
 
-        times = args.panel_times or result.scenario.figure_times or None
-        if times:
-            end = float(result.times[-1]) if len(result.times) else 0.0
-            times = [t for t in times if t <= end] or None  # a shortened run draws what it has
-        try:
-            print(f"  drew figure {draw_figure(result, args.figure, times)}")
-        except (RuntimeError, ValueError) as err:
-            raise ScenarioError(f"--figure: {err}") from None
-    if args.video:
+        return draw_figure(result, path, times)
+
+    def video(path: Path) -> Path:
         from swarm_mj.video import write_video
 
+        return write_video(result, path)
+
+    times = args.panel_times or result.scenario.figure_times or None
+    if times:
+        end = float(result.times[-1]) if len(result.times) else 0.0
+        times = [t for t in times if t <= end] or None  # a shortened run draws what it has
+    outputs = (
+        ("--save", args.save, "saved arrays to", save),
+        ("--rrd", args.rrd, "wrote recording", rrd),
+        ("--figure", args.figure, "drew figure", figure),
+        ("--video", args.video, "wrote video", video),
+    )
+    ok = True
+    for flag, path, verb, write in outputs:
+        if path is None:
+            continue
         try:
-            print(f"  wrote video {write_video(result, args.video)}")
-        except (RuntimeError, ValueError) as err:
-            raise ScenarioError(f"--video: {err}") from None
+            print(f"  {verb} {write(path)}")
+        except OSError as err:
+            _write_failed(flag, path, err)
+            ok = False
+        except (RuntimeError, ValueError) as err:  # the run cannot be drawn (no samples)
+            print(f"swarm-mj: error: {flag} {path}: not written ({err})", file=sys.stderr)
+            ok = False
+    return ok
 
 
 def cmd_figure(args: argparse.Namespace) -> int:
@@ -400,9 +477,16 @@ def cmd_figure(args: argparse.Namespace) -> int:
 
     if not args.saved.is_file():
         raise ScenarioError(f"{args.saved}: no such saved run")
+    _check_outputs(("-o", args.output))
     try:
         run = load_run(args.saved)
+    except (RuntimeError, ValueError) as err:
+        raise ScenarioError(f"{args.saved}: {err}") from None
+    try:
         print(f"drew figure {draw_figure(run, args.output, args.panel_times)}")
+    except OSError as err:
+        _write_failed("-o", args.output, err, others=False)
+        return EXIT_FAILED
     except (RuntimeError, ValueError) as err:
         raise ScenarioError(f"{args.saved}: {err}") from None
     return EXIT_OK
@@ -412,7 +496,12 @@ def cmd_model(args: argparse.Namespace) -> int:
     from swarm_mj.model import write_model
 
     scenario = load_scenario(scenario_path(args.scenario))
-    path = write_model(scenario, args.output)
+    _check_outputs(("-o", args.output))
+    try:
+        path = write_model(scenario, args.output)
+    except OSError as err:
+        _write_failed("-o", args.output, err, others=False)
+        return EXIT_FAILED
     print(f"wrote {path}")
     return EXIT_OK
 

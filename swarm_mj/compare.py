@@ -10,8 +10,8 @@ recording that holds both runs of the first seed side by side and a plot of the 
 from __future__ import annotations
 
 import csv
+import io
 import json
-import os
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from swarm_mj.arrays import temporary_sibling
+from swarm_mj.atomic import OutputsNotWritten, atomic_path, reason, write_text
 from swarm_mj.config import Scenario
 from swarm_mj.sim import RunResult, run_scenario
 from swarm_mj.walls import inside_walls, wall_bounds
@@ -219,28 +219,22 @@ def format_table(cmp: Comparison) -> str:
     return "\n".join(lines)
 
 
-def _atomic_text(path: Path, text: str) -> None:
-    tmp = temporary_sibling(path)
-    tmp.write_text(text)
-    os.replace(tmp, path)
-
-
 def write_outputs(cmp: Comparison, out_dir: str | Path, record_every: int = 1) -> list[Path]:
-    """table.csv, table.json, compare.rrd (first seed, both runs) and metrics.png (if matplotlib)."""
+    """table.csv, table.json, compare.rrd (first seed, both runs) and metrics.png (if matplotlib).
+
+    Each output is written atomically and on its own: one that fails does not stop the others.
+
+    Raises:
+        OutputsNotWritten: Some outputs failed (it lists them and the ones written).
+    """
     from swarm_mj.record import write_comparison_rrd
 
     out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
     table = cmp.table()
-    written = []
-    csv_path = out / "table.csv"
-    tmp = temporary_sibling(csv_path)
-    with open(tmp, "w", newline="") as fh:
-        writer = csv.DictWriter(fh, fieldnames=list(table[0]))
-        writer.writeheader()
-        writer.writerows(table)
-    os.replace(tmp, csv_path)
-    written.append(csv_path)
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, fieldnames=list(table[0]), lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(table)
     doc = {
         "scenario": cmp.scenario.name,
         "seeds": cmp.seeds,
@@ -256,13 +250,28 @@ def write_outputs(cmp: Comparison, out_dir: str | Path, record_every: int = 1) -
         "divergence_onset_s": [_num(x) if np.isfinite(x) else None for x in cmp.divergence_onset],
         "scenario_text": cmp.scenario.source,
     }
-    _atomic_text(out / "table.json", json.dumps(doc, indent=2))
-    written.append(out / "table.json")
-    written.append(write_comparison_rrd(cmp.first, out / "compare.rrd", record_every))
-    try:
-        written.append(plot_metrics(cmp, out / "metrics.png"))
-    except RuntimeError:
-        pass  # matplotlib is optional; the table and recording are the result
+
+    def plot(path: Path) -> Path | None:
+        try:
+            return plot_metrics(cmp, path)
+        except RuntimeError:
+            return None  # matplotlib is optional; the table and recording are the result
+
+    written: list[Path] = []
+    failed: list[tuple[Path, str]] = []
+    for path, write in (
+        (out / "table.csv", lambda p: write_text(p, buffer.getvalue())),
+        (out / "table.json", lambda p: write_text(p, json.dumps(doc, indent=2))),
+        (out / "compare.rrd", lambda p: write_comparison_rrd(cmp.first, p, record_every)),
+        (out / "metrics.png", plot),
+    ):
+        try:
+            if write(path) is not None:
+                written.append(path)
+        except OSError as err:
+            failed.append((path, reason(err)))
+    if failed:
+        raise OutputsNotWritten(failed, written)
     return written
 
 
@@ -307,8 +316,9 @@ def plot_metrics(cmp: Comparison, path: Path) -> Path:
         ax.set_xlabel("t (s)")
     fig.suptitle(f"{cmp.scenario.name}, seed {cmp.seeds[0]}: contact vs ideal")
     fig.tight_layout()
-    tmp = temporary_sibling(path).with_suffix(".png")
-    fig.savefig(tmp, dpi=90)
-    plt.close(fig)
-    os.replace(tmp, path)
+    try:
+        with atomic_path(path) as tmp, open(tmp, "xb") as fh:
+            fig.savefig(fh, format="png", dpi=90)
+    finally:
+        plt.close(fig)
     return path

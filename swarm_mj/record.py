@@ -30,6 +30,7 @@ rows with ``log_time``, and none of it can be seeded or switched off from the SD
 from __future__ import annotations
 
 import errno
+import gc
 import inspect
 import sys
 import uuid
@@ -315,24 +316,32 @@ def _write(path: str | Path, rec_id: str, name: str, layout: rrb.Blueprint,
             try:
                 rec.set_log_time_enabled(False)
                 rec.set_log_tick_enabled(False)
-                rec.save(tmp, default_blueprint=layout)
-                rec.send_recording_name(name)
-                for result, paths, label in runs:
-                    idx = _sample_indices(len(result.times), record_every)
-                    _log_static(rec, result, len(idx), record_every, paths, label)
-                    if len(idx):
-                        _log_series(rec, result, idx, paths)
-                    _log_event(rec, result, paths)
                 try:
-                    rec.flush()
-                except RuntimeError as err:  # "File-writer thread shut down prematurely"
+                    rec.save(tmp, default_blueprint=layout)
+                except RuntimeError as err:  # "Failed to encode LogMsg: Failed to write: ..."
                     sink_error = err
+                if sink_error is None:
+                    rec.send_recording_name(name)
+                    for result, paths, label in runs:
+                        idx = _sample_indices(len(result.times), record_every)
+                        _log_static(rec, result, len(idx), record_every, paths, label)
+                        if len(idx):
+                            _log_series(rec, result, idx, paths)
+                        _log_event(rec, result, paths)
+                    try:
+                        rec.flush()
+                    except RuntimeError as err:  # "File-writer thread shut down prematurely"
+                        sink_error = err
             finally:
                 rec.disconnect()
+                del rec  # dropped here, so that what it logs on the way out is collected too
+                if sink_error is not None:
+                    gc.collect()  # a failed save leaves a buffered sink in a cycle; it warns when freed
         sink_failed = sink_error is not None or any(
             marker in log.text for marker in ("file_sink", "Failed to write", "Failed to flush"))
         if sink_failed:
-            raise os_error_in(log.text) or OSError(errno.EIO, reason(sink_error or RuntimeError(log.text)))
+            found = os_error_in(f"{sink_error or ''} {log.text}")
+            raise found or OSError(errno.EIO, reason(sink_error or RuntimeError(log.text)))
         if log.text:
             sys.stderr.write(log.text)  # warnings of a write that succeeded
     return path
