@@ -261,7 +261,8 @@ def _refuse_bad_lines(path: Path, table: SweepTable) -> None:
     if table.bad:
         (number, why), more = table.bad[0], len(table.bad) - 1
         raise ScenarioError(f"{path}: line {number} is not a row of this sweep ({why})"
-                            + (f", nor are {more} other lines" if more else "")
+                            + (f", nor {'is' if more == 1 else 'are'} {more} other line{'s' * (more > 1)}"
+                               if more else "")
                             + "; remove them or use another --out")
 
 

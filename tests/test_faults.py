@@ -336,3 +336,12 @@ def test_a_recording_that_runs_out_of_room_is_one_oserror_and_no_file(
         assert sorted(p.name for p in disk.iterdir()) == ["filler"]
     finally:
         _unmount(disk)
+
+
+def test_two_flags_naming_one_file_are_refused(tmp_path: Path, small: Path, monkeypatch: pytest.MonkeyPatch,
+                                               capsys: pytest.CaptureFixture[str]) -> None:
+    _no_simulation(monkeypatch)
+    same = tmp_path / "out.bin"
+    assert main(["run", str(small), "--summary", str(same), "--save", str(same)]) == 2
+    assert capsys.readouterr().err == (f"swarm-mj: error: --save {same}: the same file as --summary; "
+                                       "give each output its own\n")

@@ -171,7 +171,8 @@ def test_garbage_lines_are_refused_never_counted(three_rows, capsys):
 
     before = three_rows.read_bytes()
     three_rows.write_bytes(before + b"garbage that is no row\n1,2,3\n")
-    with pytest.raises(ScenarioError, match=r"line 5 is not a row of this sweep \(1 fields.*nor are 1 other"):
+    refused = r"line 5 is not a row of this sweep \(1 fields.*nor is 1 other line;"
+    with pytest.raises(ScenarioError, match=refused):
         sweep(TEXT, "t.yaml", {}, [0, 1, 2, 3], ["ideal"], three_rows, workers=1)
     with pytest.raises(ScenarioError, match="line 5 is not a row"):
         summarize(three_rows)
