@@ -353,10 +353,13 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     _check_outputs(("--out", args.out))
     text = path.read_text()
     grid = parse_grid(args.grid)
-    report = None if args.quiet else (lambda line: sys.stderr.write(line + "\n"))
+    def warn(line: str) -> None:
+        sys.stderr.write(line + "\n")
+
+    report = None if args.quiet else warn
     try:
         done, failed, skipped = sweep(text, str(path), grid, args.seeds, dynamics, args.out,
-                                      args.workers, args.ray, report)
+                                      args.workers, args.ray, report, warn)
     except OSError as err:
         print(f"swarm-mj: error: --out {args.out}: not written ({reason(err)}); the rows before it are "
               "kept: run the same command again to resume", file=sys.stderr)

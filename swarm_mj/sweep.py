@@ -266,13 +266,15 @@ def _refuse_bad_lines(path: Path, table: SweepTable) -> None:
                             + "; remove them or use another --out")
 
 
-def _sort_key(table: SweepTable) -> Callable[[list[str]], tuple[Any, ...]]:
-    def value(text: str) -> tuple[int, float, str]:
-        return (0, float(text), "") if _is_float(text) else (1, 0.0, text)
+def _number_first(text: str) -> tuple[int, float, str]:
+    """Sort key of a cell: numbers in numeric order, then other text in text order."""
+    return (0, float(text), "") if _is_float(text) else (1, 0.0, text)
 
+
+def _sort_key(table: SweepTable) -> Callable[[list[str]], tuple[Any, ...]]:
     def key(row: list[str]) -> tuple[Any, ...]:
         *params, seed, dyn = table.key(row)
-        return (*(value(p) for p in params), int(seed), dyn)
+        return (*(_number_first(p) for p in params), int(seed), dyn)
 
     return key
 
@@ -410,8 +412,12 @@ class _Ray:
 
 def sweep(text: str, file: str, grid: dict[str, list[str]], seeds: Sequence[int], dynamics: Sequence[str],
           out: Path, workers: int = 1, ray_address: str | None = None,
-          progress: Callable[[str], None] | None = None) -> tuple[int, int, int]:
+          progress: Callable[[str], None] | None = None,
+          warn: Callable[[str], None] | None = None) -> tuple[int, int, int]:
     """Run what is not yet in ``out``; returns (runs done now, failures, rows skipped).
+
+    ``progress`` gets a line per finished run, ``warn`` (else ``progress``) a line about a repair of
+    ``out`` (a last line cut short is dropped).
 
     Each row is appended whole as its run ends (a failed write is cut back off the file), so a
     killed sweep loses only the runs in progress. When every run is done the file is rewritten,
@@ -424,7 +430,7 @@ def sweep(text: str, file: str, grid: dict[str, list[str]], seeds: Sequence[int]
     scenario = parse_scenario(text, file)
     todo = jobs(text, file, grid, seeds, dynamics)
     header = columns(list(grid), scenario.expect)
-    done = _done_keys(out, header, progress)
+    done = _done_keys(out, header, warn or progress)
     skipped = sum(job.key() in done for job in todo)
     todo = [job for job in todo if job.key() not in done]
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -534,7 +540,7 @@ def summarize(path: Path, metric: str | None = None, parameter: str | None = Non
         lines.append(f"(line {table.cut[0]} was cut short and is not counted)")
     for p in [*params, "dynamics"]:
         lines.append(f"{p}:")
-        for value in sorted({r[p] for r in rows}):
+        for value in sorted({r[p] for r in rows}, key=_number_first):
             group = [r for r in rows if r[p] == value]
             xs = [float(r[metric]) for r in group if r[metric] not in ("", None)]
             mean = sum(xs) / len(xs) if xs else float("nan")

@@ -208,13 +208,19 @@ def test_a_full_disk_loses_one_output_and_keeps_the_others(
         assert paths["--figure"].read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
-def test_a_full_disk_fails_model_and_compare_outputs_in_one_line_each(
-    full_disk: Path, small: Path, capsys: pytest.CaptureFixture[str]
+def test_a_full_disk_fails_model_bench_and_compare_outputs_in_one_line_each(
+    full_disk: Path, small: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
 ) -> None:
+    from swarm_mj import bench
+
     capsys.readouterr()
     assert main(["model", str(small), "-o", str(full_disk / "m.xml")]) == 1
     err = capsys.readouterr().err
     assert err == f"swarm-mj: error: -o {full_disk / 'm.xml'}: not written (No space left on device)\n"
+    monkeypatch.setattr(bench, "run_bench", lambda *args, **kwargs: {"sizes": [], "machine": {}})
+    assert main(["bench", "--robots", "4", "--out", str(full_disk / "b.json")]) == 1
+    err = capsys.readouterr().err
+    assert err == f"swarm-mj: error: --out {full_disk / 'b.json'}: not written (No space left on device)\n"
     assert main(["compare", str(small), "--quiet", "--out", str(full_disk / "cmp")]) == 1
     err = capsys.readouterr().err.splitlines()
     assert len(err) == 4, err  # table.csv, table.json, compare.rrd, metrics.png: each one line
