@@ -338,7 +338,11 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         if not args.summarize.is_file():
             raise ScenarioError(f"{args.summarize}: no such sweep CSV")
         _check_outputs(("--plot", args.plot))
-        print(summarize(args.summarize, args.metric, args.plot_param, args.plot))
+        try:
+            print(summarize(args.summarize, args.metric, args.plot_param, args.plot))
+        except OSError as err:
+            _write_failed("--plot", args.plot or args.summarize, err, others=False)
+            return EXIT_FAILED
         return EXIT_OK
     if not args.scenario:
         raise ScenarioError("sweep: give a SCENARIO (or --summarize FILE.csv)")

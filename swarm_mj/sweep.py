@@ -307,6 +307,9 @@ def _done_keys(path: Path, header: list[str], report: Callable[[str], None] | No
     if table is None:
         return set()
     if not table.header:  # only a cut header: start the file again
+        if report:
+            report(f"{path}: its header was cut short (a write that was killed or failed); the file is "
+                   "started again")
         path.unlink()
         return set()
     if table.header != header:

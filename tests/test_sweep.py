@@ -215,3 +215,13 @@ def test_foreign_and_old_csvs_are_refused(tmp_path):
     binary.write_bytes(b"\xff\xfe\x00garbage")
     with pytest.raises(ScenarioError, match="not UTF-8"):
         summarize(binary)
+
+
+def test_a_cut_header_starts_the_file_again(tmp_path):
+    out = tmp_path / "s.csv"
+    out.write_text("scenario,seed,dyn")  # killed while writing the header
+    messages = []
+    assert sweep(TEXT, "t.yaml", {}, [0], ["ideal"], out, workers=1, warn=messages.append) == (1, 0, 0)
+    assert any("header was cut short" in m for m in messages)
+    assert out.read_text().startswith("scenario,seed,dynamics,status,")
+    assert len(out.read_text().splitlines()) == 2
