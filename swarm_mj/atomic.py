@@ -7,7 +7,7 @@ name matching :data:`TEMPORARY_PATTERN` (``.<name>.<pid>.<8 hex>.tmp``) and rena
 name once complete. The rename is atomic on POSIX file systems, so a reader sees the old file or the
 whole new one. An exception or a signal that Python turns into one (Ctrl-C; SIGTERM in the CLI)
 removes the temporary file; one left by a process that was killed outright (SIGKILL, a power cut) is
-removed by the next write to the same path once its process is gone.
+removed by the next write to the same path once its process is gone and the file is a minute old.
 
 :func:`output_problem` checks before a run that a path can be written, so that a bad path is refused
 before any simulation rather than after it.
@@ -22,12 +22,14 @@ import os
 import re
 import sys
 import threading
+import time
 import uuid
 from collections.abc import Iterator
 from pathlib import Path
 
 # The one temporary name: hidden, then the final name, the writer's pid and 8 random hex digits.
 TEMPORARY_PATTERN = re.compile(r"^\.(?P<name>.+)\.(?P<pid>[0-9]+)\.[0-9a-f]{8}\.tmp$")
+STALE_SECONDS = 60.0  # s unchanged after which a dead writer's temporary file is removed
 _PROBE_NAME = "swarm_mj-probe"  # the file output_problem creates and removes to test a folder
 
 
@@ -56,12 +58,20 @@ def _alive(pid: int) -> bool:
     return True
 
 
-def remove_stale_temporaries(path: Path) -> None:
-    """Remove the temporary siblings of ``path`` whose writer process no longer exists."""
+def remove_stale_temporaries(path: Path, now: float | None = None) -> None:
+    """Remove the temporary siblings of ``path`` left by a writer that is gone.
+
+    A sibling is stale when no process has its pid here and it has not changed for
+    :data:`STALE_SECONDS` (the age guards a writer on another machine sharing the folder, whose pid
+    means nothing here).
+    """
+    now = time.time() if now is None else now
     for name in glob.glob(glob.escape(str(path.parent / f".{path.name}.")) + "*.tmp"):
         match = TEMPORARY_PATTERN.match(Path(name).name)
-        if match and match["name"] == path.name and not _alive(int(match["pid"])):
-            with contextlib.suppress(OSError):
+        if match is None or match["name"] != path.name or _alive(int(match["pid"])):
+            continue
+        with contextlib.suppress(OSError):
+            if now - os.stat(name).st_mtime > STALE_SECONDS:
                 os.unlink(name)
 
 

@@ -7,6 +7,7 @@ import signal
 import subprocess
 import sys
 import textwrap
+import time
 from pathlib import Path
 
 import pytest
@@ -81,10 +82,14 @@ def test_a_signal_between_write_and_rename_keeps_the_old_file(tmp_path: Path, si
     assert path.read_text() == "old"
     if sig != signal.SIGKILL:  # Python unwinds: the temporary file is removed at once
         assert temporaries(tmp_path) == []
-    else:  # nothing runs in a killed process; the next write to the path removes what it left
-        assert len(temporaries(tmp_path)) == 1
-        write_text(path, "newer")
-        assert path.read_text() == "newer"
+    else:  # nothing runs in a killed process; a later write to the path removes what it left
+        (left,) = temporaries(tmp_path)
+        write_text(path, "newer")  # too fresh to be called stale (a writer elsewhere may own it)
+        assert temporaries(tmp_path) == [left]
+        hour_ago = time.time() - 3600
+        os.utime(left, (hour_ago, hour_ago))
+        write_text(path, "newest")
+        assert path.read_text() == "newest"
         assert temporaries(tmp_path) == []
 
 
@@ -93,8 +98,11 @@ def test_a_live_writers_temporary_file_is_not_removed(tmp_path: Path) -> None:
     proc = _writer(path)
     try:
         assert proc.stdout is not None and proc.stdout.readline() == "written\n"
+        (theirs,) = temporaries(tmp_path)
+        hour_ago = time.time() - 3600
+        os.utime(theirs, (hour_ago, hour_ago))
         write_text(path, "mine")
-        assert len(temporaries(tmp_path)) == 1  # still being written by the other process
+        assert temporaries(tmp_path) == [theirs]  # old, but its writer is alive: left alone
     finally:
         proc.kill()
         proc.communicate(timeout=30)
