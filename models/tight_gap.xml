@@ -7,66 +7,80 @@
 
   <statistic extent="24"/>
 
+  <visual>
+    <global cameraid="0" offwidth="1280" offheight="720"/>
+  </visual>
+
+  <asset>
+    <texture type="2d" colorspace="auto" name="grid" builtin="checker" rgb1="0.3 0.32 0.36" rgb2="0.24 0.26 0.3" width="64" height="64"/>
+    <material name="floor" texture="grid" texrepeat="0.5 0.5" texuniform="true"/>
+  </asset>
+
   <worldbody>
-    <body name="robot0">
-      <joint name="robot0/x" type="slide" axis="1 0 0"/>
-      <joint name="robot0/y" type="slide" axis="0 1 0"/>
-      <geom name="robot0/body" size="0.35" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
-    </body>
-    <body name="robot1">
-      <joint name="robot1/x" type="slide" axis="1 0 0"/>
-      <joint name="robot1/y" type="slide" axis="0 1 0"/>
-      <geom name="robot1/body" size="0.35" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
-    </body>
-    <body name="robot2">
-      <joint name="robot2/x" type="slide" axis="1 0 0"/>
-      <joint name="robot2/y" type="slide" axis="0 1 0"/>
-      <geom name="robot2/body" size="0.35" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
-    </body>
-    <body name="robot3">
-      <joint name="robot3/x" type="slide" axis="1 0 0"/>
-      <joint name="robot3/y" type="slide" axis="0 1 0"/>
-      <geom name="robot3/body" size="0.35" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
-    </body>
-    <body name="robot4">
-      <joint name="robot4/x" type="slide" axis="1 0 0"/>
-      <joint name="robot4/y" type="slide" axis="0 1 0"/>
-      <geom name="robot4/body" size="0.35" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
-    </body>
-    <body name="robot5">
-      <joint name="robot5/x" type="slide" axis="1 0 0"/>
-      <joint name="robot5/y" type="slide" axis="0 1 0"/>
-      <geom name="robot5/body" size="0.35" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
-    </body>
-    <body name="robot6">
-      <joint name="robot6/x" type="slide" axis="1 0 0"/>
-      <joint name="robot6/y" type="slide" axis="0 1 0"/>
-      <geom name="robot6/body" size="0.35" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
-    </body>
-    <body name="robot7">
-      <joint name="robot7/x" type="slide" axis="1 0 0"/>
-      <joint name="robot7/y" type="slide" axis="0 1 0"/>
-      <geom name="robot7/body" size="0.35" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
-    </body>
-    <body name="robot8">
-      <joint name="robot8/x" type="slide" axis="1 0 0"/>
-      <joint name="robot8/y" type="slide" axis="0 1 0"/>
-      <geom name="robot8/body" size="0.35" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
-    </body>
-    <body name="robot9">
-      <joint name="robot9/x" type="slide" axis="1 0 0"/>
-      <joint name="robot9/y" type="slide" axis="0 1 0"/>
-      <geom name="robot9/body" size="0.35" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
-    </body>
-    <body name="robot10">
-      <joint name="robot10/x" type="slide" axis="1 0 0"/>
-      <joint name="robot10/y" type="slide" axis="0 1 0"/>
-      <geom name="robot10/body" size="0.35" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
-    </body>
-    <body name="robot11">
-      <joint name="robot11/x" type="slide" axis="1 0 0"/>
-      <joint name="robot11/y" type="slide" axis="0 1 0"/>
-      <geom name="robot11/body" size="0.35" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+    <geom name="floor" size="0 0 1" pos="0 0 -0.35" type="plane" contype="0" conaffinity="0" material="floor"/>
+    <light name="sun" castshadow="false" pos="0 0 100" ambient="0.3 0.3 0.3" diffuse="0.8 0.8 0.8" type="directional"/>
+    <body name="swarm">
+      <camera name="top" pos="0.664195 -0.838668 16.6581" mode="trackcom"/>
+      <body name="robot0" pos="1.64354 -2.76256 0">
+        <joint name="robot0/x" type="slide" ref="1.64354" axis="1 0 0"/>
+        <joint name="robot0/y" type="slide" ref="-2.76256" axis="0 1 0"/>
+        <geom name="robot0/body" size="0.35" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+      </body>
+      <body name="robot1" pos="-5.50832 -5.80167 0">
+        <joint name="robot1/x" type="slide" ref="-5.50832" axis="1 0 0"/>
+        <joint name="robot1/y" type="slide" ref="-5.80167" axis="0 1 0"/>
+        <geom name="robot1/body" size="0.35" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+      </body>
+      <body name="robot2" pos="3.75924 4.95307 0">
+        <joint name="robot2/x" type="slide" ref="3.75924" axis="1 0 0"/>
+        <joint name="robot2/y" type="slide" ref="4.95307" axis="0 1 0"/>
+        <geom name="robot2/body" size="0.35" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+      </body>
+      <body name="robot3" pos="1.27963 2.75396 0">
+        <joint name="robot3/x" type="slide" ref="1.27963" axis="1 0 0"/>
+        <joint name="robot3/y" type="slide" ref="2.75396" axis="0 1 0"/>
+        <geom name="robot3/body" size="0.35" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+      </body>
+      <body name="robot4" pos="0.5235 5.22087 0">
+        <joint name="robot4/x" type="slide" ref="0.5235" axis="1 0 0"/>
+        <joint name="robot4/y" type="slide" ref="5.22087" axis="0 1 0"/>
+        <geom name="robot4/body" size="0.35" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+      </body>
+      <body name="robot5" pos="3.79024 -5.96714 0">
+        <joint name="robot5/x" type="slide" ref="3.79024" axis="1 0 0"/>
+        <joint name="robot5/y" type="slide" ref="-5.96714" axis="0 1 0"/>
+        <geom name="robot5/body" size="0.35" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+      </body>
+      <body name="robot6" pos="2.75587 -3.89213 0">
+        <joint name="robot6/x" type="slide" ref="2.75587" axis="1 0 0"/>
+        <joint name="robot6/y" type="slide" ref="-3.89213" axis="0 1 0"/>
+        <geom name="robot6/body" size="0.35" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+      </body>
+      <body name="robot7" pos="4.35815 0.497535 0">
+        <joint name="robot7/x" type="slide" ref="4.35815" axis="1 0 0"/>
+        <joint name="robot7/y" type="slide" ref="0.497535" axis="0 1 0"/>
+        <geom name="robot7/body" size="0.35" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+      </body>
+      <body name="robot8" pos="-2.40346 -0.927753 0">
+        <joint name="robot8/x" type="slide" ref="-2.40346" axis="1 0 0"/>
+        <joint name="robot8/y" type="slide" ref="-0.927753" axis="0 1 0"/>
+        <geom name="robot8/body" size="0.35" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+      </body>
+      <body name="robot9" pos="-5.66016 -4.5086 0">
+        <joint name="robot9/x" type="slide" ref="-5.66016" axis="1 0 0"/>
+        <joint name="robot9/y" type="slide" ref="-4.5086" axis="0 1 0"/>
+        <geom name="robot9/body" size="0.35" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+      </body>
+      <body name="robot10" pos="2.04749 1.76627 0">
+        <joint name="robot10/x" type="slide" ref="2.04749" axis="1 0 0"/>
+        <joint name="robot10/y" type="slide" ref="1.76627" axis="0 1 0"/>
+        <geom name="robot10/body" size="0.35" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+      </body>
+      <body name="robot11" pos="1.38462 -1.39587 0">
+        <joint name="robot11/x" type="slide" ref="1.38462" axis="1 0 0"/>
+        <joint name="robot11/y" type="slide" ref="-1.39587" axis="0 1 0"/>
+        <geom name="robot11/body" size="0.35" condim="1" rgba="0.85 0.25 0.2 1" mass="1"/>
+      </body>
     </body>
     <body name="wall0" pos="26 5.5 0">
       <geom name="wall0/box" size="2 3.5 0.5" type="box" condim="1" rgba="0.45 0.45 0.5 1"/>
@@ -104,6 +118,6 @@
   </actuator>
 
   <keyframe>
-    <key name="start" qpos="1.64354 -2.76256 -5.50832 -5.80167 3.75924 4.95307 1.27963 2.75396 0.5235 5.22087 3.79024 -5.96714 2.75587 -3.89213 4.35815 0.497535 -2.40346 -0.927753 -5.66016 -4.5086 2.04749 1.76627 1.38462 -1.39587" qvel="-0.750891 -0.423338 0.172246 0.108181 0.619422 0.120952 -0.423158 -0.174207 0.636242 0.253013 0.918155 -0.261191 0.105223 0.187848 0.696582 -0.709053 -0.186979 0.819918 -0.913866 0.645413 -0.169232 0.659608 -0.980091 -0.269908"/>
+    <key name="start" qvel="-0.750891 -0.423338 0.172246 0.108181 0.619422 0.120952 -0.423158 -0.174207 0.636242 0.253013 0.918155 -0.261191 0.105223 0.187848 0.696582 -0.709053 -0.186979 0.819918 -0.913866 0.645413 -0.169232 0.659608 -0.980091 -0.269908"/>
   </keyframe>
 </mujoco>

@@ -1,14 +1,25 @@
 """The MuJoCo model of a scenario, built only through ``mujoco.MjSpec``.
 
-Robots are planar point masses: a body at the world origin with two world-aligned slide joints
-(so qpos is (x, y) and qvel is (v_x, v_y)), a sphere geom and one motor per axis whose ctrlrange is
+Robots are planar point masses: a body with two world-aligned slide joints (so qpos is (x, y) and
+qvel is (v_x, v_y), in world coordinates), a sphere geom and one motor per axis whose ctrlrange is
 the actuator force limit. Walls are boxes on static bodies of their own (geoms of the world body
-would be paired with every robot each step). No gravity; the plane is not modelled because motion
-is planar by construction.
+would be paired with every robot each step). No gravity; motion is planar by construction.
 
-Names are systematic: ``robot{i}`` (body), ``robot{i}/x`` and ``robot{i}/y`` (joints),
-``robot{i}/body`` (geom), ``robot{i}/ux`` and ``robot{i}/uy`` (actuators), ``wall{k}`` and
-``wall{k}/box``.
+qpos0 is the seed's start state, so the model opens in MuJoCo's viewer as the run starts (no
+robots piled at one point): robot i's body sits at its start position p_i and its joints' ``ref``
+is p_i too, so that qpos = ref puts it there and qpos stays the world position (MuJoCo places a
+slide joint's body at pos + axis (qpos - qpos0)). The start velocities, which qpos0 cannot hold,
+are the keyframe ``start``. A cached large model is built with every robot at the origin and placed
+at load (:func:`place_robots`), so one file serves every seed.
+
+For the viewer and offscreen renders: a floor (a visual plane under the robots that collides with
+nothing, so it costs no contact pairs), a directional light from above, and a top-down camera
+``top`` in ``trackcom`` mode on the body ``swarm`` that holds the robots, so it follows the
+formation's centre of mass; the viewer opens on it, and the offscreen buffer is 1280 x 720.
+
+Names are systematic: ``swarm`` (the robots' static parent body), ``robot{i}`` (body),
+``robot{i}/x`` and ``robot{i}/y`` (joints), ``robot{i}/body`` (geom), ``robot{i}/ux`` and
+``robot{i}/uy`` (actuators), ``wall{k}`` and ``wall{k}/box``, ``floor``, ``sun``, ``top``.
 """
 
 from __future__ import annotations
@@ -26,20 +37,42 @@ from swarm_mj.config import Scenario
 from swarm_mj.initial import sample_initial_state
 
 LARGE_SWARM = 1000  # robots from which the compiled model is cached and the arena sized explicitly
-CACHE_FORMAT = 1  # bump when build_spec changes what it builds
+CACHE_FORMAT = 2  # bump when build_spec changes what it builds
 WALL_HALF_HEIGHT = 0.5  # m; walls are boxes tall enough to meet the robots' spheres at z = 0
 WALL_RGBA = (0.45, 0.45, 0.5, 1.0)
+OFFSCREEN_SIZE = (1280, 720)  # px, offscreen framebuffer for mujoco.Renderer (default 640 x 480)
+CAMERA_FOVY = 45.0  # deg, vertical field of view of the top camera
+FRAME_MARGIN = 1.15  # the top camera sees the start area and this much more
+FLOOR_SQUARE = 2.0  # m, side of one floor checker square (a scale in every render)
 _SOLVERS = {"CG": mujoco.mjtSolver.mjSOL_CG, "Newton": mujoco.mjtSolver.mjSOL_NEWTON,
             "PGS": mujoco.mjtSolver.mjSOL_PGS}
 
 
-def build_spec(scenario: Scenario, keyframe: bool = True) -> mujoco.MjSpec:
+def _start_area(scenario: Scenario) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Lower and upper corners of the box holding every group's start area, m."""
+    areas = [g.initial for g in scenario.group_list()]
+    lo = np.min([np.subtract(a.center, np.multiply(a.size, 0.5)) for a in areas], axis=0)
+    hi = np.max([np.add(a.center, np.multiply(a.size, 0.5)) for a in areas], axis=0)
+    return lo, hi
+
+
+def camera_height(scenario: Scenario) -> float:
+    """Height of the top camera above the robots, m: the start area fills a 16:9 frame with a margin."""
+    lo, hi = _start_area(scenario)
+    half_w, half_h = 0.5 * (hi - lo) * FRAME_MARGIN
+    aspect = OFFSCREEN_SIZE[0] / OFFSCREEN_SIZE[1]
+    return float(max(half_h, half_w / aspect) / np.tan(np.radians(CAMERA_FOVY) / 2))
+
+
+def build_spec(scenario: Scenario, keyframe: bool = True, place: bool = True) -> mujoco.MjSpec:
     """Build the model of a scenario. Pure: the same scenario gives the same spec.
 
     Args:
         scenario: The scenario.
-        keyframe: Add the seed's start state as keyframe ``start`` (for the viewer and ``models/``);
-            the simulation sets its state itself and leaves it out, so one model serves every seed.
+        keyframe: Add the seed's start state (positions and velocities) as keyframe ``start``; the
+            simulation sets its state itself and leaves it out.
+        place: Put each robot at its start position (qpos0 = start); without it every robot sits at
+            the origin, as in the cached large model, which :func:`place_robots` places at load.
     """
     spec = mujoco.MjSpec()
     spec.modelname = scenario.name or "swarm"
@@ -56,6 +89,32 @@ def build_spec(scenario: Scenario, keyframe: bool = True) -> mujoco.MjSpec:
         bodies = r.count + len(scenario.walls) + 1
         spec.memory = max(256 * 2**20, 8 * bodies**2 + 50_000 * bodies)  # bytes
 
+    spec.visual.global_.offwidth, spec.visual.global_.offheight = OFFSCREEN_SIZE
+    spec.visual.global_.fovy = CAMERA_FOVY
+    spec.visual.global_.cameraid = 0  # the viewer opens on the top camera (the model's only one)
+    start = sample_initial_state(scenario) if (keyframe or place) else None
+    home = start.positions if (place and start is not None) else np.zeros((r.count, 2))  # (N, 2), m
+
+    # A visual floor just under the robots' spheres: contype = conaffinity = 0, so it is never paired.
+    grid = spec.add_texture(name="grid", type=mujoco.mjtTexture.mjTEXTURE_2D,
+                            builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER, width=64, height=64,
+                            rgb1=[0.30, 0.32, 0.36], rgb2=[0.24, 0.26, 0.30])
+    floor_mat = spec.add_material(name="floor", texrepeat=[1.0 / FLOOR_SQUARE, 1.0 / FLOOR_SQUARE],
+                                  texuniform=True)
+    floor_mat.textures[mujoco.mjtTextureRole.mjTEXROLE_RGB] = grid.name
+    spec.worldbody.add_geom(name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0.0, 0.0, 1.0],
+                            pos=[0.0, 0.0, -r.radius], material="floor", contype=0, conaffinity=0)
+    spec.worldbody.add_light(name="sun", type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL,
+                             pos=[0.0, 0.0, 100.0], dir=[0.0, 0.0, -1.0], castshadow=False,
+                             diffuse=[0.8, 0.8, 0.8], ambient=[0.3, 0.3, 0.3])
+
+    # The robots' parent: a static body whose subtree centre of mass is the swarm's (walls excluded).
+    swarm = spec.worldbody.add_body(name="swarm")
+    # trackcom keeps the camera's offset from that centre at qpos0, so it sits straight above it;
+    # the default camera frame looks down -z with +x to the right: a top-down view.
+    swarm.add_camera(name="top", mode=mujoco.mjtCamLight.mjCAMLIGHT_TRACKCOM,
+                     pos=[*np.mean(home, axis=0).tolist(), camera_height(scenario)], fovy=CAMERA_FOVY)
+
     colours = [(*g.color, 1.0) for g in scenario.group_list() for _ in range(g.count)]
     con = scenario.contact
     # Frictionless condim-1 contacts unless the scenario asks for friction (contacts take the larger
@@ -67,9 +126,10 @@ def build_spec(scenario: Scenario, keyframe: bool = True) -> mujoco.MjSpec:
         "solimp": list(con.solimp),
     }
     for i in range(r.count):
-        body = spec.worldbody.add_body(name=f"robot{i}")
-        body.add_joint(name=f"robot{i}/x", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[1, 0, 0])
-        body.add_joint(name=f"robot{i}/y", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 1, 0])
+        x, y = home[i].tolist()
+        body = swarm.add_body(name=f"robot{i}", pos=[x, y, 0.0])
+        body.add_joint(name=f"robot{i}/x", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[1, 0, 0], ref=x)
+        body.add_joint(name=f"robot{i}/y", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 1, 0], ref=y)
         body.add_geom(
             name=f"robot{i}/body",
             type=mujoco.mjtGeom.mjGEOM_SPHERE,
@@ -95,15 +155,15 @@ def build_spec(scenario: Scenario, keyframe: bool = True) -> mujoco.MjSpec:
             rgba=list(WALL_RGBA),
         )
 
-    if keyframe:  # the seed's start state, so the file opens in MuJoCo's viewer as the run starts
-        start = sample_initial_state(scenario)
+    if keyframe and start is not None:  # with the start velocities, which qpos0 cannot hold
         spec.add_key(name="start", qpos=start.positions.ravel().tolist(),
                      qvel=start.velocities.ravel().tolist())
     return spec
 
 
 def _cache_key(scenario: Scenario) -> str:
-    """Everything the compiled model depends on (not the seed: the model has no keyframe)."""
+    """Everything the compiled model depends on (not the seed: the cached model holds every robot at
+    the origin and :func:`place_robots` puts them at the seed's start when it is loaded)."""
     sim = scenario.simulation
     colours = [g.color for g in scenario.group_list()] + [g.count for g in scenario.group_list()]
     parts = (CACHE_FORMAT, mujoco.__version__, scenario.name, scenario.robots, scenario.walls,
@@ -116,16 +176,34 @@ def cache_dir() -> Path:
     return Path(os.environ.get("SWARM_MJ_CACHE") or Path.home() / ".cache" / "swarm_mj")
 
 
+def place_robots(model: mujoco.MjModel, positions: NDArray[np.float64]) -> None:
+    """Make ``positions`` (N, 2), m, the robots' qpos0 in a compiled model, as ``build_spec`` does.
+
+    Sets each robot body's position and its joints' qpos0 (and spring reference) together, so that
+    qpos stays the world position; mj_resetData then puts every robot at its start.
+    """
+    n = len(positions)
+    bodies = np.array([model.body(f"robot{i}").id for i in range(n)], dtype=np.int64)
+    joints = np.array([[model.joint(f"robot{i}/{a}").id for a in "xy"] for i in range(n)], dtype=np.int64)
+    adr = model.jnt_qposadr[joints]  # (N, 2)
+    model.body_pos[bodies, :2] = positions
+    model.qpos0[adr] = positions
+    model.qpos_spring[adr] = positions
+
+
 def compiled_model(scenario: Scenario) -> mujoco.MjModel:
-    """The compiled model for a run. Large swarms are cached as MJB files, because building the spec
-    is quadratic in bodies in MuJoCo 4.0 (about 2.6 s at 5,000 robots) while loading takes
-    milliseconds; a cache that cannot be written is skipped."""
+    """The compiled model for a run, its qpos0 the seed's start positions. Large swarms are cached as
+    MJB files, because building the spec is quadratic in bodies in MuJoCo 4.0 (about 2.6 s at 5,000
+    robots) while loading takes milliseconds; a cache that cannot be written is skipped. The cached
+    model holds the robots at the origin and is placed after loading, so one file serves every seed."""
     if scenario.robots.count < LARGE_SWARM:
         return build_spec(scenario, keyframe=False).compile()
     path = cache_dir() / f"{_cache_key(scenario)}.mjb"
     if path.is_file():
-        return mujoco.MjModel.from_binary_path(str(path))
-    model = build_spec(scenario, keyframe=False).compile()
+        model = mujoco.MjModel.from_binary_path(str(path))
+        place_robots(model, sample_initial_state(scenario).positions)
+        return model
+    model = build_spec(scenario, keyframe=False, place=False).compile()
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
@@ -133,6 +211,7 @@ def compiled_model(scenario: Scenario) -> mujoco.MjModel:
         tmp.replace(path)
     except OSError:
         pass  # a read-only home is no reason to fail a run
+    place_robots(model, sample_initial_state(scenario).positions)
     return model
 
 

@@ -24,7 +24,8 @@ walls:
 def test_every_element_is_named_systematically():
     sc = parse_scenario(WALLED, "walled.yaml")
     model = build_spec(sc).compile()
-    assert model.nbody == 1 + 3 + 1 and model.njnt == 6 and model.nu == 6
+    # world, the robots' parent "swarm", 3 robots, 1 wall
+    assert model.nbody == 1 + 1 + 3 + 1 and model.njnt == 6 and model.nu == 6
     names = {mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_JOINT, j) for j in range(model.njnt)}
     assert names == {f"robot{i}/{a}" for i in range(3) for a in "xy"}
     for i in range(3):
@@ -67,6 +68,42 @@ def test_checked_in_models_equal_what_the_builder_makes(path):
     mujoco.MjModel.from_xml_path(str(model_file))  # and it loads as MJCF
 
 
+@pytest.mark.parametrize("path", SHIPPED, ids=[p.stem for p in SHIPPED])
+def test_shipped_models_open_at_their_start(path):
+    """Loaded without its keyframe (mj_resetData), a model file is the start state: no contact,
+    positions equal to the keyframe's, and a light and a camera to look at it with."""
+    model = mujoco.MjModel.from_xml_path(str(ROOT / "models" / f"{path.stem}.xml"))
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    assert data.ncon == 0
+    n = load_scenario(path).robots.count
+    idx = index_model(model, n, 0)
+    np.testing.assert_allclose(data.qpos, model.key("start").qpos, atol=1e-5)  # 6 digits in the XML
+    p = data.qpos[idx.qpos]  # (N, 2)
+    gaps = np.linalg.norm(p[:, None] - p[None], axis=2)[np.triu_indices(n, 1)]
+    assert gaps.min() >= 2 * model.geom_size[idx.robot_geom, 0].max()
+    assert model.nlight >= 1 and model.ncam >= 1
+    assert (model.vis.global_.offwidth, model.vis.global_.offheight) == (1280, 720)
+
+
+def test_qpos_is_the_world_position_and_the_camera_follows_the_swarm():
+    sc = parse_scenario(WALLED, "walled.yaml")
+    model = build_spec(sc).compile()
+    data = mujoco.MjData(model)
+    idx = index_model(model, 3, 1)
+    rng = np.random.default_rng(0)
+    cam = model.camera("top").id
+    for _ in range(3):
+        p = rng.uniform(-30.0, 30.0, (3, 2))
+        data.qpos[idx.qpos] = p
+        mujoco.mj_forward(model, data)
+        bodies = [model.body(f"robot{i}").id for i in range(3)]
+        np.testing.assert_allclose(data.xpos[bodies, :2], p, atol=1e-12)
+        np.testing.assert_allclose(data.cam_xpos[cam, :2], p.mean(axis=0), atol=1e-9)  # equal masses
+        assert data.cam_xpos[cam, 2] > 10.0  # above the plane, looking down
+        np.testing.assert_allclose(data.cam_xmat[cam].reshape(3, 3)[:, 2], [0, 0, 1], atol=1e-12)
+
+
 def test_large_models_are_cached_and_the_cached_one_runs_the_same(tmp_path, monkeypatch):
     from swarm_mj.bench import scaled_scenario
     from swarm_mj.model import LARGE_SWARM, compiled_model
@@ -79,6 +116,14 @@ def test_large_models_are_cached_and_the_cached_one_runs_the_same(tmp_path, monk
     cached = compiled_model(sc)  # loaded from the file
     assert cached.nbody == fresh.nbody and cached.nu == fresh.nu and cached.nkey == 0
     np.testing.assert_array_equal(cached.geom_size, fresh.geom_size)
+    # Placed at load like the spec places them: qpos0 is the seed's start state, without contacts.
+    built = build_spec(sc, keyframe=False).compile()
+    for m in (fresh, cached):
+        np.testing.assert_allclose(m.qpos0, built.qpos0, atol=1e-12)
+        np.testing.assert_allclose(m.body_pos, built.body_pos, atol=1e-12)
+        data = mujoco.MjData(m)
+        mujoco.mj_forward(m, data)
+        assert data.ncon == 0
     monkeypatch.setenv("SWARM_MJ_CACHE", str(tmp_path / "empty"))
     a = Simulation(sc).run()  # cache miss: compiled from the spec
     b = Simulation(sc).run()  # cache hit: loaded from the MJB file
