@@ -19,6 +19,13 @@ Entity paths::
     info/scenario        TextDocument, static               the scenario's YAML text
     info/metadata        TextDocument, static               seed, dynamics, status, checks, versions
 
+The layout (:func:`blueprint`) puts the 2-D world on top, with fixed bounds holding the whole run
+(the walls stay put and the swarm never leaves the frame), beside the run's texts, and under it one
+plot per kind and unit of metric (:data:`METRIC_VIEWS`), each with a y range computed from the run
+after its start transient (:data:`Y_RANGE_AFTER`). It uses only blueprint APIs present in rerun-sdk
+0.41 to 0.46 (``ScalarAxis``, ``PlotLegend``, ``VisualBounds2D``, panel ``state``), and asks for
+the paused time panel only where the SDK has it.
+
 Reproducibility: the recording id is derived from the scenario name, seed and dynamics, the
 ``log_time`` and ``log_tick`` timelines are off, the wall-clock start-time property is not sent and
 nothing time-dependent (such as the run's wall time) is written. The data content of two recordings
@@ -45,15 +52,7 @@ import yaml
 from numpy.typing import NDArray
 
 from swarm_mj.arrays import temporary_sibling
-from swarm_mj.figure import (
-    BOUNDARY_POINTS,
-    INACTIVE_RGBA,
-    REFERENCE_RGBA,
-    REGION_RGBA,
-    WALL_RGBA,
-    region_boundaries,
-    run_colors,
-)
+from swarm_mj.figure import BOUNDARY_POINTS, INACTIVE_RGBA, region_boundaries, run_colors
 from swarm_mj.sim import RunResult
 
 APPLICATION_ID = "swarm_mj"
@@ -75,6 +74,47 @@ VELOCITY_ARROW_SECONDS = 0.2  # an arrow is the distance covered in this time, m
 REGION_LINE_RADIUS = 0.05  # m
 ARROW_RADIUS = 0.03  # m
 REFERENCE_RADIUS = 0.3  # m
+# The viewer's background is dark: light colours for what the paper-style figure draws in black.
+REFERENCE_RGBA = (255, 200, 40, 255)  # amber
+REGION_RGBA = (235, 235, 235, 255)  # near white
+WALL_RGBA = (150, 150, 165, 255)  # light grey
+VIEW_MARGIN = 0.05  # of the span, around the world bounds and the plots' y ranges
+# The y range of a plot covers the values from this time on (s; at most a tenth of the run): at t = 0
+# robots far outside the region give errors and efforts 10-100x their later values, which would
+# flatten the rest. The viewer still holds every sample (scroll or double-click to see them).
+Y_RANGE_AFTER = 1.0
+
+# The metric plots: (title, metrics), one plot per kind and unit; merge_time (a single instant) is in
+# the run's text instead.
+METRIC_VIEWS: tuple[tuple[str, tuple[str, ...]], ...] = (
+    ("formation (fractions)", ("inside_fraction", "saturated_fraction", "mean_sq_radius")),
+    ("coverage: largest gap (spacings)", ("largest_gap", "density_change")),
+    ("density (robots/m²)", ("density",)),
+    ("distances (m)", ("min_distance", "max_violation", "mean_range")),
+    ("velocity errors (m/s)", ("mean_speed_error", "consensus_error")),
+    ("estimation errors (m/s²)", ("estimation_error", "estimation_error_isolated")),
+    ("effort (m²/s⁴) and ‖Φ̂‖", ("control_effort", "weight_norm")),
+    ("contact force (N)", ("contact_force",)),
+    ("contacts (count)", ("robot_robot_contacts", "robot_wall_contacts", "wall_penetrations")),
+    ("live robots", ("live_robots",)),
+)
+# Fractions are read on [0, FRACTION_TOP] whatever the run's values; mean_sq_radius starts far above 1
+# while robots approach, and its interesting part is its fall to 0.5 (an even fill).
+FRACTION_VIEWS = frozenset({"formation (fractions)"})
+FRACTION_TOP = 1.2
+GRID_COLUMNS = 5  # the metric plots in two rows under the world
+# Line colours by position within a plot (a plot's series never share one): Okabe-Ito, which stays
+# distinct for colour-blind readers and on a dark background.
+SERIES_RGB = ((86, 180, 233), (230, 159, 0), (0, 158, 115), (240, 228, 66), (204, 121, 167),
+              (213, 94, 0), (0, 114, 178))
+
+
+def series_color(name: str, run: int = 0) -> tuple[int, int, int]:
+    """The line colour of metric ``name`` of the ``run``-th run in a recording."""
+    for _, names in METRIC_VIEWS:
+        if name in names:
+            return SERIES_RGB[(names.index(name) + run * len(names)) % len(SERIES_RGB)]
+    return SERIES_RGB[run % len(SERIES_RGB)]
 
 # Whether this rerun-sdk's blueprint can open the viewer paused (see time_panel).
 TIME_PANEL_HAS_PLAY_STATE = "play_state" in inspect.signature(rrb.TimePanel).parameters
@@ -130,27 +170,118 @@ def time_panel() -> rrb.TimePanel:
     so there the viewer's own default applies.
     """
     if TIME_PANEL_HAS_PLAY_STATE:
-        return rrb.TimePanel(timeline=TIMELINE, play_state="paused")
-    return rrb.TimePanel(timeline=TIMELINE)
+        return rrb.TimePanel(timeline=TIMELINE, play_state="paused", state="collapsed")
+    return rrb.TimePanel(timeline=TIMELINE, state="collapsed")
 
 
-def blueprint() -> rrb.Blueprint:
-    """The viewer layout: the 2-D world beside the metrics, with the run's texts under them; paused."""
+def _side_panels() -> tuple[rrb.BlueprintPanel, rrb.SelectionPanel]:
+    """The blueprint tree and the selection panel start collapsed, leaving the width to the views."""
+    return rrb.BlueprintPanel(state="collapsed"), rrb.SelectionPanel(state="collapsed")
+
+
+def _padded(lo: float, hi: float) -> tuple[float, float]:
+    if not hi > lo:
+        lo, hi = lo - 0.5, hi + 0.5
+    pad = VIEW_MARGIN * (hi - lo)
+    return lo - pad, hi + pad
+
+
+def world_bounds(results: list[RunResult]) -> tuple[tuple[float, float], tuple[float, float]]:
+    """x and y ranges, m, holding every robot, region boundary and wall of the runs at all times.
+
+    The 2-D view keeps these fixed bounds rather than following the reference: the walls stay put
+    and the whole path is in frame, at the price of a smaller swarm when it travels far (zoom in
+    the viewer; double-click returns to these bounds).
+    """
+    lo, hi = np.full(2, np.inf), np.full(2, -np.inf)
+    for result in results:
+        pts = [np.asarray(result.positions, dtype=np.float64).reshape(-1, 2)]
+        if len(result.times):
+            outer, _, _ = region_boundaries(result.region, result.ref_positions, 16)
+            pts.append(outer.reshape(-1, 2))
+        for w in result.scenario.walls:
+            pts.append(np.asarray(w.center) + 0.5 * np.array([[-1, -1], [1, 1]]) * np.asarray(w.size))
+        xy = np.concatenate(pts)
+        xy = xy[np.all(np.isfinite(xy), axis=1)]
+        if len(xy):
+            lo, hi = np.minimum(lo, xy.min(axis=0)), np.maximum(hi, xy.max(axis=0))
+    if not np.all(np.isfinite(lo)):
+        lo, hi = np.full(2, -1.0), np.full(2, 1.0)
+    x, y = _padded(float(lo[0]), float(hi[0])), _padded(float(lo[1]), float(hi[1]))
+    return x, y
+
+
+def y_range(results: list[RunResult], title: str, names: tuple[str, ...]) -> tuple[float, float] | None:
+    """The y range of one metric plot: its finite values after :data:`Y_RANGE_AFTER`, padded, from 0
+    (or below, for density_change); the fractions on a fixed range; None without data."""
+    values = []
+    for result in results:
+        t = np.asarray(result.times, dtype=np.float64)
+        if len(t) == 0:
+            continue
+        after = t >= min(Y_RANGE_AFTER, 0.1 * float(t[-1]))
+        for name in names:
+            if name in result.metrics:
+                v = np.asarray(result.metrics[name], dtype=np.float64)[after]
+                values.append(v[np.isfinite(v)])
+    v = np.concatenate(values) if values else np.zeros(0)
+    if len(v) == 0:
+        return None
+    if title in FRACTION_VIEWS:
+        return (-VIEW_MARGIN, FRACTION_TOP)
+    return _padded(min(0.0, float(v.min())), float(v.max()))
+
+
+def metric_views(results: list[RunResult], prefixes: list[str]) -> list[rrb.TimeSeriesView]:
+    """One plot per entry of :data:`METRIC_VIEWS` that the runs have data for; ``prefixes`` are the
+    runs' metric paths (``metrics`` or ``metrics/<label>``)."""
+    present = set().union(*(r.metrics for r in results)) if results else set()
+    views = []
+    for title, names in METRIC_VIEWS:
+        shown = tuple(n for n in names if n in present)
+        if not shown:
+            continue
+        bounds = y_range(results, title, shown)
+        views.append(rrb.TimeSeriesView(
+            name=title, origin=METRICS,
+            contents=[f"{prefix}/{n}" for prefix in prefixes for n in shown],
+            axis_y=rrb.ScalarAxis(range=bounds, zoom_lock=False) if bounds else None,
+            # Top right: most series fall from their start values, so that corner is the emptiest.
+            # A plot of one series is named by its title and needs no legend over its data.
+            plot_legend=rrb.PlotLegend(corner=rrb.Corner2D.RightTop, visible=len(shown) > 1),
+        ))
+    return views
+
+
+def _texts(label: str = "") -> rrb.Tabs:
+    meta = METADATA if not label else entity_paths(label).metadata
+    return rrb.Tabs(
+        rrb.TextDocumentView(name="run", origin=meta),
+        rrb.TextDocumentView(name="scenario", origin=SCENARIO_TEXT),
+        rrb.TextLogView(name="events", origin=EVENTS),
+    )
+
+
+def blueprint(result: RunResult | None = None) -> rrb.Blueprint:
+    """The viewer layout, paused: the 2-D world (fixed bounds that hold the whole run) above a grid
+    of metric plots (one per kind and unit, each with a y range that the start does not flatten)
+    and the run's texts. Without a result the views keep the viewer's automatic ranges."""
+    results = [result] if result is not None else []
+    bounds = (rrb.VisualBounds2D(x_range=world_bounds(results)[0], y_range=world_bounds(results)[1])
+              if results else None)
     return rrb.Blueprint(
-        rrb.Horizontal(
-            rrb.Spatial2DView(name="swarm", origin=WORLD, contents=f"{WORLD}/**"),
-            rrb.Vertical(
-                rrb.TimeSeriesView(name="metrics", origin=METRICS, contents=f"{METRICS}/**"),
-                rrb.Tabs(
-                    rrb.TextDocumentView(name="run", origin=METADATA),
-                    rrb.TextDocumentView(name="scenario", origin=SCENARIO_TEXT),
-                    rrb.TextLogView(name="events", origin=EVENTS),
-                ),
-                row_shares=[3, 1],
+        rrb.Vertical(
+            rrb.Horizontal(
+                rrb.Spatial2DView(name="swarm (m)", origin=WORLD, contents=f"{WORLD}/**",
+                                  visual_bounds=bounds),
+                _texts(),
+                column_shares=[4, 1],
             ),
-            column_shares=[3, 2],
+            rrb.Grid(*metric_views(results, [METRICS]), grid_columns=GRID_COLUMNS),
+            row_shares=[2, 3],
         ),
         time_panel(),
+        *_side_panels(),
     )
 
 
@@ -204,7 +335,7 @@ def _metadata_text(result: RunResult, samples: int, every: int) -> str:
 
 
 def _log_static(rec: rr.RecordingStream, result: RunResult, samples: int, every: int,
-                paths: EntityPaths = DEFAULT_PATHS, label: str = "") -> None:
+                paths: EntityPaths = DEFAULT_PATHS, label: str = "", run: int = 0) -> None:
     sc = result.scenario
     n = sc.robots.count
 
@@ -224,7 +355,8 @@ def _log_static(rec: rr.RecordingStream, result: RunResult, samples: int, every:
                                                     labels="p_r", show_labels=False))
     static(paths.region, rr.LineStrips2D.from_fields(radii=REGION_LINE_RADIUS, colors=REGION_RGBA))
     for name in result.metrics:
-        static(f"{paths.metrics}/{name}", rr.SeriesLines(names=f"{label} {name}".strip()))
+        static(f"{paths.metrics}/{name}", rr.SeriesLines(names=f"{label} {name}".strip(),
+                                                         colors=series_color(name, run)))
 
 
 def _log_series(rec: rr.RecordingStream, result: RunResult, idx: NDArray[np.intp],
@@ -307,9 +439,9 @@ def _write(path: str | Path, rec_id: str, name: str, layout: rrb.Blueprint,
         rec.set_log_tick_enabled(False)
         rec.save(tmp, default_blueprint=layout)
         rec.send_recording_name(name)
-        for result, paths, label in runs:
+        for run, (result, paths, label) in enumerate(runs):
             idx = _sample_indices(len(result.times), record_every)
-            _log_static(rec, result, len(idx), record_every, paths, label)
+            _log_static(rec, result, len(idx), record_every, paths, label, run)
             if len(idx):
                 _log_series(rec, result, idx, paths)
             _log_event(rec, result, paths)
@@ -345,21 +477,30 @@ def write_rrd(result: RunResult, path: str | Path, record_every: int = 1) -> Pat
     sc = result.scenario
     dynamics = sc.simulation.dynamics
     return _write(path, recording_id(sc.name, sc.seed, dynamics),
-                  f"{sc.name or 'scenario'} (seed {sc.seed}, {dynamics})", blueprint(),
+                  f"{sc.name or 'scenario'} (seed {sc.seed}, {dynamics})", blueprint(result),
                   [(result, DEFAULT_PATHS, "")], record_every)
 
 
-def comparison_blueprint(labels: list[str]) -> rrb.Blueprint:
-    """Side-by-side 2-D views, one per run (walls in each), above the metrics of all runs."""
-    views = [rrb.Spatial2DView(name=label, origin=WORLD, contents=[f"{WORLD}/{label}/**", f"{WALLS}/**"])
+def comparison_blueprint(labels: list[str], runs: list[RunResult] | None = None) -> rrb.Blueprint:
+    """Side-by-side 2-D views, one per run (walls in each, the same fixed bounds), above the metric
+    plots of :func:`blueprint`, each holding every run's series."""
+    results = list(runs or [])
+    bounds = None
+    if results:
+        x, y = world_bounds(results)
+        bounds = rrb.VisualBounds2D(x_range=x, y_range=y)
+    views = [rrb.Spatial2DView(name=label, origin=WORLD, contents=[f"{WORLD}/{label}/**", f"{WALLS}/**"],
+                               visual_bounds=bounds)
              for label in labels]
     return rrb.Blueprint(
         rrb.Vertical(
             rrb.Horizontal(*views),
-            rrb.TimeSeriesView(name="metrics", origin=METRICS, contents=f"{METRICS}/**"),
-            row_shares=[3, 2],
+            rrb.Grid(*metric_views(results, [f"{METRICS}/{label}" for label in labels]),
+                     grid_columns=GRID_COLUMNS),
+            row_shares=[2, 3],
         ),
         time_panel(),
+        *_side_panels(),
     )
 
 
@@ -373,5 +514,6 @@ def write_comparison_rrd(runs: dict[str, RunResult], path: str | Path, record_ev
         raise ValueError("no runs to record")
     first = next(iter(runs.values())).scenario
     return _write(path, recording_id(first.name, first.seed, "+".join(runs)),
-                  f"{first.name} (seed {first.seed}): {' vs '.join(runs)}", comparison_blueprint(list(runs)),
+                  f"{first.name} (seed {first.seed}): {' vs '.join(runs)}",
+                  comparison_blueprint(list(runs), list(runs.values())),
                   [(result, entity_paths(label), label) for label, result in runs.items()], record_every)

@@ -246,3 +246,66 @@ def test_blueprint_shows_world_and_metrics_paused_where_rerun_allows(rrd: Path) 
     assert timelines == [TIMELINE]  # the panel opens on simulated time
     # rerun-sdk 0.41-0.45 store "paused" in the blueprint; 0.46 has no such field.
     assert paused == TIME_PANEL_HAS_PLAY_STATE
+
+
+def _blueprint_views(path: Path) -> dict[str, dict[str, Any]]:
+    """Each view of the stored blueprint: its class, name, contents, y range and 2-D bounds."""
+    reader = RrdReader(path)
+    views: dict[str, dict[str, Any]] = {}
+    for chunk in reader.stream(store=reader.blueprints()[0]):
+        parts = chunk.entity_path.strip("/").split("/")
+        if parts[0] != "view":
+            continue
+        view = views.setdefault(parts[1], {})
+        batch = chunk.to_record_batch()
+        for column, key in [("ViewBlueprint:class_identifier", "class"),
+                            ("ViewBlueprint:display_name", "name"), ("ViewContents:query", "contents"),
+                            ("ScalarAxis:range", "y_range"), ("VisualBounds2D:range", "bounds"),
+                            ("PlotLegend:visible", "legend")]:
+            if column in batch.schema.names:
+                value = batch.column(column).to_pylist()[0]
+                view[key] = value[0] if key not in ("contents",) and len(value) == 1 else value
+    return views
+
+
+def test_blueprint_plots_metrics_by_kind_on_ranges_that_hold_them(rrd: Path, result: RunResult) -> None:
+    from swarm_mj.record import FRACTION_VIEWS, Y_RANGE_AFTER
+
+    views = _blueprint_views(rrd)
+    plots = [v for v in views.values() if v.get("class") == "TimeSeries"]
+    assert len(plots) > 1
+    plotted = [m.removeprefix("metrics/") for v in plots for m in v["contents"]]
+    assert len(plotted) == len(set(plotted))  # each metric in one plot
+    assert set(plotted) == set(result.metrics) - {"merge_time"}  # a single instant, in the run's text
+    after = result.times >= Y_RANGE_AFTER
+    for view in plots:
+        lo, hi = view["y_range"]
+        assert lo < hi
+        for name in (m.removeprefix("metrics/") for m in view["contents"]):
+            values = result.metrics[name][after]
+            values = values[np.isfinite(values)]
+            if view["name"] in FRACTION_VIEWS and name != "mean_sq_radius":
+                assert lo <= 0.0 and hi >= 1.0, view["name"]
+            elif view["name"] not in FRACTION_VIEWS:
+                assert np.all((values >= lo) & (values <= hi)), (view["name"], name)
+        assert view["legend"] == (len(view["contents"]) > 1)  # a lone series is named by the title
+
+
+def test_blueprint_world_view_frames_the_whole_run(rrd: Path, result: RunResult) -> None:
+    (world,) = [v for v in _blueprint_views(rrd).values() if v.get("class") == "2D"]
+    x0, x1 = world["bounds"]["x_range"]
+    y0, y1 = world["bounds"]["y_range"]
+    for points in (result.positions.reshape(-1, 2), result.ref_positions):
+        assert np.all((points[:, 0] > x0) & (points[:, 0] < x1) & (points[:, 1] > y0) & (points[:, 1] < y1))
+    wall = result.scenario.walls[0]
+    assert x1 >= wall.center[0] + wall.size[0] / 2  # the wall far ahead is in frame
+
+
+def test_reference_region_and_walls_stand_out_on_the_dark_viewer(rrd: Path) -> None:
+    """The viewer's background is near black: what the paper figure draws in black is light here."""
+    for entity, component in [(REFERENCE, "Points2D:colors"), (REGION, "LineStrips2D:colors"),
+                              (WALLS, "Boxes2D:colors")]:
+        (colours,) = _column(rrd, entity, component, static=True)[1]
+        for packed in colours:
+            r, g, b = (packed >> 24) & 255, (packed >> 16) & 255, (packed >> 8) & 255
+            assert 0.2126 * r + 0.7152 * g + 0.0722 * b > 128, entity  # relative luminance, 0-255
