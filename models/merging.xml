@@ -9,6 +9,7 @@
 
   <visual>
     <global cameraid="0" offwidth="1280" offheight="720"/>
+    <headlight diffuse="0.25 0.25 0.25"/>
   </visual>
 
   <asset>
@@ -18,7 +19,7 @@
 
   <worldbody>
     <geom name="floor" size="0 0 1" pos="0 0 -0.2" type="plane" contype="0" conaffinity="0" material="floor"/>
-    <light name="sun" castshadow="false" pos="0 0 100" ambient="0.3 0.3 0.3" diffuse="0.8 0.8 0.8" type="directional"/>
+    <light name="sun" castshadow="false" pos="0 0 100" ambient="0.15 0.15 0.15" diffuse="0.5 0.5 0.5" specular="0.1 0.1 0.1" type="directional"/>
     <body name="swarm">
       <camera name="top" pos="0.915895 -2.60208 63.8559" mode="trackcom"/>
       <body name="robot0" pos="4.93062 -4.44597 0">

@@ -106,7 +106,10 @@ def build_spec(scenario: Scenario, keyframe: bool = True, place: bool = True) ->
                             pos=[0.0, 0.0, -r.radius], material="floor", contype=0, conaffinity=0)
     spec.worldbody.add_light(name="sun", type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL,
                              pos=[0.0, 0.0, 100.0], dir=[0.0, 0.0, -1.0], castshadow=False,
-                             diffuse=[0.8, 0.8, 0.8], ambient=[0.3, 0.3, 0.3])
+                             diffuse=[0.5, 0.5, 0.5], ambient=[0.15, 0.15, 0.15], specular=[0.1, 0.1, 0.1])
+    # The viewer's headlight adds to the sun; dimmed so that grey walls seen from above stay grey.
+    spec.visual.headlight.diffuse = [0.25, 0.25, 0.25]
+    spec.visual.headlight.ambient = [0.1, 0.1, 0.1]
 
     # The robots' parent: a static body whose subtree centre of mass is the swarm's (walls excluded).
     swarm = spec.worldbody.add_body(name="swarm")
