@@ -37,6 +37,8 @@ def _parser() -> argparse.ArgumentParser:
         f"shipped scenario in {SCENARIO_DIR.name}/ (see 'swarm-mj list').",
     )
     p.add_argument("--debug", action="store_true", help="show Python tracebacks on errors")
+    p.add_argument("--version", action="version", version=_version(),
+                   help="print swarm_mj's version and those of mujoco, rerun-sdk and numpy")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=_Parser)
 
     run = sub.add_parser("run", help="run a scenario, check its expectations, print a summary",
@@ -141,6 +143,21 @@ def _parser() -> argparse.ArgumentParser:
                            "dynamics, duration, --set overrides) and check the final metrics match.")
     again.add_argument("summary_file", type=Path, metavar="SUMMARY.json")
     return p
+
+
+def _version() -> str:
+    from importlib import metadata
+
+    from swarm_mj import __version__
+
+    def installed(name: str) -> str:
+        try:
+            return metadata.version(name)
+        except metadata.PackageNotFoundError:
+            return "not installed"
+
+    deps = ", ".join(f"{name} {installed(name)}" for name in ("mujoco", "rerun-sdk", "numpy"))
+    return f"swarm-mj {__version__} ({deps})"
 
 
 def _seed_list(text: str) -> list[int]:

@@ -745,8 +745,9 @@ def parse_scenario(
 
 
 def load_scenario(path: str | Path, overrides: dict[str, str] | None = None) -> Scenario:
-    """Load a scenario from a YAML file. Raises :class:`ScenarioError` with a one-line message."""
-    path = Path(path)
+    """Load a scenario from a YAML file, or a shipped one by name (``"smoke"``, see
+    :func:`scenario_path`). Raises :class:`ScenarioError` with a one-line message."""
+    path = scenario_path(path) if isinstance(path, str) else Path(path)
     if not path.exists():
         raise ScenarioError(f"{path}: no such file")
     if path.is_dir():
@@ -763,7 +764,9 @@ def load_scenario(path: str | Path, overrides: dict[str, str] | None = None) -> 
     return parse_scenario(text, str(path), overrides)
 
 
-SCENARIO_DIR = Path(__file__).resolve().parent.parent / "scenarios"
+# The shipped scenarios are package data: swarm_mj/scenarios is a link to the repository's top-level
+# scenarios/ folder, which the wheel build follows and copies (pyproject package-data).
+SCENARIO_DIR = Path(__file__).resolve().parent / "scenarios"
 
 
 def scenario_path(name_or_path: str) -> Path:

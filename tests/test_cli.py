@@ -64,3 +64,33 @@ def test_rerun_from_summary_repeats_the_run_exactly(tmp_path):
     doc["final_metrics"]["min_distance"] += 1e-3  # a tampered summary is not reproduced
     summary.write_text(json.dumps(doc))
     assert main(["rerun-from", str(summary)]) == 1
+
+
+def test_version_names_the_package_and_its_engines(capsys):
+    from importlib import metadata
+
+    import swarm_mj
+    from swarm_mj.cli import main
+
+    with pytest.raises(SystemExit) as exit_info:
+        main(["--version"])
+    assert exit_info.value.code == 0
+    out = capsys.readouterr().out
+    assert out.startswith(f"swarm-mj {swarm_mj.__version__} (")
+    assert f"mujoco {metadata.version('mujoco')}" in out
+
+
+def test_shipped_scenarios_are_package_data_and_load_by_name():
+    """The wheel carries swarm_mj/scenarios (pyproject package-data); it holds the top-level files."""
+    import swarm_mj
+    from swarm_mj import ScenarioError, load_scenario
+    from swarm_mj.config import SCENARIO_DIR
+
+    package = Path(swarm_mj.__file__).resolve().parent
+    assert SCENARIO_DIR.parent == package
+    top = Path(__file__).resolve().parent.parent / "scenarios"
+    shipped = {p.name: p.read_bytes() for p in SCENARIO_DIR.glob("*.yaml")}
+    assert shipped == {p.name: p.read_bytes() for p in top.glob("*.yaml")}
+    assert load_scenario("smoke").robots.count == 12
+    with pytest.raises(ScenarioError, match="shipped: .*smoke"):
+        load_scenario("no_such_scenario")
