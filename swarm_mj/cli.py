@@ -65,6 +65,9 @@ def _parser() -> argparse.ArgumentParser:
                      help="times of the figure's panels, s (default: the scenario's figure_times)")
     run.add_argument("--video", type=Path, metavar="FILE.mp4",
                      help="write a short top-down video (needs the 'video' extra)")
+    run.add_argument("--video-view", choices=["follow", "world"], default="follow",
+                     help="follow: centred on the reference point, robots at a readable size "
+                     "(default); world: fixed bounds holding the whole run, walls still")
     run.add_argument("--save", type=Path, metavar="FILE.npz",
                      help="save the raw arrays (positions, velocities, region, metrics) for later figures")
     run.add_argument("--quiet", action="store_true", help="no progress on stderr")
@@ -406,7 +409,7 @@ def _write_outputs(args: argparse.Namespace, result: RunResult) -> None:
         from swarm_mj.video import write_video
 
         try:
-            print(f"  wrote video {write_video(result, args.video)}")
+            print(f"  wrote video {write_video(result, args.video, view=args.video_view)}")
         except (RuntimeError, ValueError) as err:
             raise ScenarioError(f"--video: {err}") from None
 

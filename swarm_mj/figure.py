@@ -88,6 +88,28 @@ def region_boundaries(
     return ellipse(region[:, 0], region[:, 1]), ellipse(region[:, 2], region[:, 3]), has_inner
 
 
+def run_bounds(*results: Any, margin: float = 0.05) -> tuple[tuple[float, float], tuple[float, float]]:
+    """x and y ranges, m, holding every robot, region boundary and wall of the runs at all times,
+    padded by ``margin`` of each span on both sides ((-1, 1) each without any data)."""
+    lo, hi = np.full(2, np.inf), np.full(2, -np.inf)
+    for result in results:
+        pts = [np.asarray(result.positions, dtype=np.float64).reshape(-1, 2)]
+        if len(result.times):
+            outer, _, _ = region_boundaries(result.region, result.ref_positions, 16)
+            pts.append(outer.reshape(-1, 2))
+        for w in result.scenario.walls:
+            pts.append(np.asarray(w.center) + 0.5 * np.array([[-1, -1], [1, 1]]) * np.asarray(w.size))
+        xy = np.concatenate(pts)
+        xy = xy[np.all(np.isfinite(xy), axis=1)]
+        if len(xy):
+            lo, hi = np.minimum(lo, xy.min(axis=0)), np.maximum(hi, xy.max(axis=0))
+    if not np.all(np.isfinite(lo)):
+        lo, hi = np.full(2, -1.0), np.full(2, 1.0)
+    hi = np.maximum(hi, lo + 1e-6)
+    pad = margin * (hi - lo)
+    return (float(lo[0] - pad[0]), float(hi[0] + pad[0])), (float(lo[1] - pad[1]), float(hi[1] + pad[1]))
+
+
 def _panel_indices(times: FloatArray, panel_times: Sequence[float] | None) -> NDArray[np.intp]:
     if len(times) == 0:
         raise ValueError("the run has no samples to draw")

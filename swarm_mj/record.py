@@ -52,7 +52,7 @@ import yaml
 from numpy.typing import NDArray
 
 from swarm_mj.arrays import temporary_sibling
-from swarm_mj.figure import BOUNDARY_POINTS, INACTIVE_RGBA, region_boundaries, run_colors
+from swarm_mj.figure import BOUNDARY_POINTS, INACTIVE_RGBA, region_boundaries, run_bounds, run_colors
 from swarm_mj.sim import RunResult
 
 APPLICATION_ID = "swarm_mj"
@@ -193,22 +193,7 @@ def world_bounds(results: list[RunResult]) -> tuple[tuple[float, float], tuple[f
     and the whole path is in frame, at the price of a smaller swarm when it travels far (zoom in
     the viewer; double-click returns to these bounds).
     """
-    lo, hi = np.full(2, np.inf), np.full(2, -np.inf)
-    for result in results:
-        pts = [np.asarray(result.positions, dtype=np.float64).reshape(-1, 2)]
-        if len(result.times):
-            outer, _, _ = region_boundaries(result.region, result.ref_positions, 16)
-            pts.append(outer.reshape(-1, 2))
-        for w in result.scenario.walls:
-            pts.append(np.asarray(w.center) + 0.5 * np.array([[-1, -1], [1, 1]]) * np.asarray(w.size))
-        xy = np.concatenate(pts)
-        xy = xy[np.all(np.isfinite(xy), axis=1)]
-        if len(xy):
-            lo, hi = np.minimum(lo, xy.min(axis=0)), np.maximum(hi, xy.max(axis=0))
-    if not np.all(np.isfinite(lo)):
-        lo, hi = np.full(2, -1.0), np.full(2, 1.0)
-    x, y = _padded(float(lo[0]), float(hi[0])), _padded(float(lo[1]), float(hi[1]))
-    return x, y
+    return run_bounds(*results, margin=VIEW_MARGIN)
 
 
 def y_range(results: list[RunResult], title: str, names: tuple[str, ...]) -> tuple[float, float] | None:
