@@ -8,6 +8,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import re
 import signal
 import sys
 import traceback
@@ -17,9 +18,13 @@ from types import FrameType
 from typing import TYPE_CHECKING
 
 from swarm_mj.config import SCENARIO_DIR, Scenario, ScenarioError, load_scenario, scenario_path
+from swarm_mj.progress import Progress
 
 if TYPE_CHECKING:
-    from swarm_mj.sim import RunResult
+    from swarm_mj.sim import ProgressFn, RunResult
+
+# Seconds of wall time between progress reports of one run: often for a bar, rarely for logs.
+BAR_EVERY, LINE_EVERY = 0.2, 2.0
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 
@@ -183,15 +188,16 @@ def _float_list(text: str) -> list[float]:
         raise argparse.ArgumentTypeError(f"{text!r} is not a list of seconds like 10,20,30") from None
 
 
-def _progress(name: str, dynamics: str):  # type: ignore[no-untyped-def]
-    def report(t: float, duration: float, sample: dict[str, float]) -> None:
-        sys.stderr.write(
-            f"{name} [{dynamics}] t={t:6.2f}/{duration:g} s ({100 * t / duration:3.0f}%)  "
-            f"inside={sample['inside_fraction']:.2f}  min_dist={sample['min_distance']:.2f} m\n"
-        )
-        sys.stderr.flush()
+def _run_progress(name: str, dynamics: str, duration: float) -> tuple[Progress, ProgressFn]:
+    """A bar over simulated time on a terminal, else a plain line every report."""
+    bar = Progress(f"{name} [{dynamics}]", duration, "sim s")
 
-    return report
+    def report(t: float, total: float, sample: dict[str, float]) -> None:
+        values = f"inside={sample['inside_fraction']:.2f}  min_dist={sample['min_distance']:.2f} m"
+        bar.update(round(t, 2), values,
+                   plain=f"{name} [{dynamics}] t={t:6.2f}/{total:g} s ({100 * t / total:3.0f}%)  {values}")
+
+    return bar, report
 
 
 def _write_json(path: Path, doc: object) -> None:
@@ -226,14 +232,19 @@ def _run_seeds(args: argparse.Namespace, scenario: Scenario) -> int:
     from swarm_mj.sim import run_scenario
 
     rows, summaries = [], []
-    for seed in args.seeds:
+    bar = None if args.quiet else Progress(f"{scenario.name} seeds", len(args.seeds), "seeds")
+    for k, seed in enumerate(args.seeds):
         result = run_scenario(scenario, dynamics=args.dynamics, seed=seed, duration=args.duration)
         summaries.append(_summary(result, args))
         cells = ["-" if c.observed is None else f"{c.observed:.3g}{'' if c.passed else '!'}"
                  for c in result.checks]
         rows.append([str(seed), result.status, *cells, "PASS" if result.passed else "FAIL"])
-        if not args.quiet:
-            sys.stderr.write(f"seed {seed}: {rows[-1][-1]} ({result.wall_time:.1f} s)\n")
+        if bar is not None:
+            passed = sum(r[-1] == "PASS" for r in rows)
+            bar.update(k + 1, f"{passed}/{k + 1} passed", force=True,
+                       plain=f"seed {seed}: {rows[-1][-1]} ({result.wall_time:.1f} s)")
+    if bar is not None:
+        bar.close()
     header = ["seed", "status", *[c.expectation.text for c in result.checks], "result"]
     widths = [max(len(h), *(len(r[k]) for r in rows)) for k, h in enumerate(header)]
     print(f"{scenario.name}  dynamics={result.scenario.simulation.dynamics}  (! marks a failed check; "
@@ -255,8 +266,14 @@ def _run_one(args: argparse.Namespace, scenario: Scenario) -> int:
 
     sim = Simulation(scenario, dynamics=args.dynamics, seed=args.seed, duration=args.duration)
     sc = sim.scenario
-    progress = None if args.quiet else _progress(sc.name, sc.simulation.dynamics)
-    result = sim.run(progress=progress)
+    if args.quiet:
+        result = sim.run()
+    else:
+        bar, report = _run_progress(sc.name, sc.simulation.dynamics, sc.simulation.duration)
+        try:
+            result = sim.run(progress=report, progress_every=BAR_EVERY if bar.bar else LINE_EVERY)
+        finally:
+            bar.close()
     _write_outputs(args, result)
     print(f"{sc.name}  seed={sc.seed}  dynamics={sc.simulation.dynamics}  status={result.status}  "
           f"simulated={result.times[-1] if len(result.times) else 0:.2f} s  wall={result.wall_time:.1f} s")
@@ -290,11 +307,19 @@ def cmd_compare(args: argparse.Namespace) -> int:
     if args.record_every < 1:
         raise ScenarioError(f"--record-every: {args.record_every} must be >= 1")
 
-    def progress(text: str) -> None:
-        if not args.quiet:
-            sys.stderr.write(text + "\n")
+    bar = Progress(f"{scenario.name} contact vs ideal", len(args.seeds), "seeds")
+    done = 0
 
-    result = compare(scenario, args.seeds, progress)
+    def progress(text: str) -> None:
+        nonlocal done
+        done += 1
+        if not args.quiet:
+            bar.update(done, text.partition(": ")[2], plain=text, force=True)
+
+    try:
+        result = compare(scenario, args.seeds, progress)
+    finally:
+        bar.close()
     print(f"{scenario.name}: contact vs ideal over seeds {args.seeds[0]}-{args.seeds[-1]} "
           f"({len(args.seeds)} seeds; mean ± standard deviation)")
     print(format_table(result))
@@ -323,9 +348,22 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     load_scenario(path)  # the file's own errors first, with their lines
     text = path.read_text()
     grid = parse_grid(args.grid)
-    report = None if args.quiet else (lambda line: sys.stderr.write(line + "\n"))
-    done, failed, skipped = sweep(text, str(path), grid, args.seeds, dynamics, args.out,
-                                  args.workers, args.ray, report)
+    bar = Progress(f"sweep {path.stem}", 1, "runs")
+
+    def report(line: str) -> None:
+        # sweep() reports "<finished>/<to do> runs ..." after each run; the bar reads those counts.
+        counts = re.match(r"(\d+)/(\d+) runs", line)
+        if counts and int(counts[2]) > 0:
+            bar.total = int(counts[2])
+            bar.update(int(counts[1]), line[counts.end():].strip(" ,"), plain=line, force=True)
+        else:
+            bar.update(0, line, plain=line, force=True)
+
+    try:
+        done, failed, skipped = sweep(text, str(path), grid, args.seeds, dynamics, args.out,
+                                      args.workers, args.ray, None if args.quiet else report)
+    finally:
+        bar.close()
     print(f"{done} runs done now, {skipped} already in {args.out}, {failed} failed or not passed")
     return EXIT_OK
 

@@ -91,6 +91,16 @@ class RunResult:
     wall_time: float = 0.0
     timings: dict[str, float] = field(default_factory=dict)
 
+    def __repr__(self) -> str:
+        """One short line (the arrays would print as tens of thousands of characters)."""
+        sc = self.scenario
+        end = f"{float(self.times[-1]):.2f}" if len(self.times) else "-"
+        held = sum(c.passed for c in self.checks)
+        return (f"RunResult(scenario={sc.name!r}, seed={sc.seed}, dynamics={sc.simulation.dynamics!r}, "
+                f"status={self.status!r}, passed={self.passed}, robots={self.positions.shape[1]}, "
+                f"samples={len(self.times)}, t_end={end} s, checks={held}/{len(self.checks)} held, "
+                f"metrics={len(self.metrics)})")
+
     @property
     def passed(self) -> bool:
         """True when the run completed and every expectation held."""
