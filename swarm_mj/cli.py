@@ -355,7 +355,8 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         counts = re.match(r"(\d+)/(\d+) runs", line)
         if counts and int(counts[2]) > 0:
             bar.total = int(counts[2])
-            bar.update(int(counts[1]), line[counts.end():].strip(" ,"), plain=line, force=True)
+            note = re.sub(r",? about \d+ s left", "", line[counts.end():]).strip(" ,")  # the bar has an ETA
+            bar.update(int(counts[1]), note, plain=line, force=True)
         else:
             bar.update(0, line, plain=line, force=True)
 
