@@ -9,8 +9,12 @@ qpos0 is the seed's start state, so the model opens in MuJoCo's viewer as the ru
 robots piled at one point): robot i's body sits at its start position p_i and its joints' ``ref``
 is p_i too, so that qpos = ref puts it there and qpos stays the world position (MuJoCo places a
 slide joint's body at pos + axis (qpos - qpos0)). The start velocities, which qpos0 cannot hold,
-are the keyframe ``start``. A cached large model is built with every robot at the origin and placed
-at load (:func:`place_robots`), so one file serves every seed.
+are the keyframe ``start``. That is the model that ``swarm-mj model`` writes and the viewer opens.
+
+The simulation's own model (:func:`compiled_model`) keeps every robot at the origin with ref 0 and
+sets the start state in ``data.qpos``: a geom's world position is then qpos exactly, where
+pos + (qpos - ref) rounds (contact-rich runs drifted from earlier ones by 1e-14 m after 11 s on
+tight_gap), and one compiled (and, for large swarms, cached) model serves every seed.
 
 For the viewer and offscreen renders: a floor (a visual plane under the robots that collides with
 nothing, so it costs no contact pairs), a directional light from above, and a top-down camera
@@ -72,7 +76,7 @@ def build_spec(scenario: Scenario, keyframe: bool = True, place: bool = True) ->
         keyframe: Add the seed's start state (positions and velocities) as keyframe ``start``; the
             simulation sets its state itself and leaves it out.
         place: Put each robot at its start position (qpos0 = start); without it every robot sits at
-            the origin, as in the cached large model, which :func:`place_robots` places at load.
+            the origin, as in the simulation's own model.
     """
     spec = mujoco.MjSpec()
     spec.modelname = scenario.name or "swarm"
@@ -166,7 +170,7 @@ def build_spec(scenario: Scenario, keyframe: bool = True, place: bool = True) ->
 
 def _cache_key(scenario: Scenario) -> str:
     """Everything the compiled model depends on (not the seed: the cached model holds every robot at
-    the origin and :func:`place_robots` puts them at the seed's start when it is loaded)."""
+    the origin, and the run sets the seed's start state in qpos)."""
     sim = scenario.simulation
     colours = [g.color for g in scenario.group_list()] + [g.count for g in scenario.group_list()]
     parts = (CACHE_FORMAT, mujoco.__version__, scenario.name, scenario.robots, scenario.walls,
@@ -179,33 +183,16 @@ def cache_dir() -> Path:
     return Path(os.environ.get("SWARM_MJ_CACHE") or Path.home() / ".cache" / "swarm_mj")
 
 
-def place_robots(model: mujoco.MjModel, positions: NDArray[np.float64]) -> None:
-    """Make ``positions`` (N, 2), m, the robots' qpos0 in a compiled model, as ``build_spec`` does.
-
-    Sets each robot body's position and its joints' qpos0 (and spring reference) together, so that
-    qpos stays the world position; mj_resetData then puts every robot at its start.
-    """
-    n = len(positions)
-    bodies = np.array([model.body(f"robot{i}").id for i in range(n)], dtype=np.int64)
-    joints = np.array([[model.joint(f"robot{i}/{a}").id for a in "xy"] for i in range(n)], dtype=np.int64)
-    adr = model.jnt_qposadr[joints]  # (N, 2)
-    model.body_pos[bodies, :2] = positions
-    model.qpos0[adr] = positions
-    model.qpos_spring[adr] = positions
-
-
 def compiled_model(scenario: Scenario) -> mujoco.MjModel:
-    """The compiled model for a run, its qpos0 the seed's start positions. Large swarms are cached as
-    MJB files, because building the spec is quadratic in bodies in MuJoCo 4.0 (about 2.6 s at 5,000
-    robots) while loading takes milliseconds; a cache that cannot be written is skipped. The cached
-    model holds the robots at the origin and is placed after loading, so one file serves every seed."""
+    """The compiled model for a run: robots at the origin (the run sets its start state in qpos; see
+    the module docstring). Large swarms are cached as MJB files, because building the spec is
+    quadratic in bodies in MuJoCo 4.0 (about 2.6 s at 5,000 robots) while loading takes
+    milliseconds; a cache that cannot be written is skipped."""
     if scenario.robots.count < LARGE_SWARM:
-        return build_spec(scenario, keyframe=False).compile()
+        return build_spec(scenario, keyframe=False, place=False).compile()
     path = cache_dir() / f"{_cache_key(scenario)}.mjb"
     if path.is_file():
-        model = mujoco.MjModel.from_binary_path(str(path))
-        place_robots(model, sample_initial_state(scenario).positions)
-        return model
+        return mujoco.MjModel.from_binary_path(str(path))
     model = build_spec(scenario, keyframe=False, place=False).compile()
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
@@ -214,7 +201,6 @@ def compiled_model(scenario: Scenario) -> mujoco.MjModel:
         tmp.replace(path)
     except OSError:
         pass  # a read-only home is no reason to fail a run
-    place_robots(model, sample_initial_state(scenario).positions)
     return model
 
 

@@ -163,7 +163,8 @@ def recording_id(name: str, seed: int, dynamics: str) -> str:
 
 
 def time_panel() -> rrb.TimePanel:
-    """The time panel on :data:`TIMELINE`, paused at the start where this rerun's blueprint can say so.
+    """The time panel on :data:`TIMELINE`, collapsed to its play bar (the streams list would take a
+    third of the window), paused at the start where this rerun's blueprint can say so.
 
     rerun-sdk 0.41-0.45 store the play state in the blueprint (``play_state``); 0.46 moved it out of
     the blueprint (its ``TimePanel`` takes ``state=`` for the panel's own expanded/collapsed state),

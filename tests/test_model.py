@@ -116,14 +116,14 @@ def test_large_models_are_cached_and_the_cached_one_runs_the_same(tmp_path, monk
     cached = compiled_model(sc)  # loaded from the file
     assert cached.nbody == fresh.nbody and cached.nu == fresh.nu and cached.nkey == 0
     np.testing.assert_array_equal(cached.geom_size, fresh.geom_size)
-    # Placed at load like the spec places them: qpos0 is the seed's start state, without contacts.
-    built = build_spec(sc, keyframe=False).compile()
-    for m in (fresh, cached):
-        np.testing.assert_allclose(m.qpos0, built.qpos0, atol=1e-12)
-        np.testing.assert_allclose(m.body_pos, built.body_pos, atol=1e-12)
-        data = mujoco.MjData(m)
-        mujoco.mj_forward(m, data)
-        assert data.ncon == 0
+    # One model for every seed: robots at the origin; the run puts them at its start, without contact.
+    np.testing.assert_array_equal(cached.qpos0, 0.0)
+    for seed in (0, 1):
+        sim = Simulation(sc, seed=seed)
+        assert sim.data.ncon == 0  # after the start state is set and mj_forward
+        start = sim.positions()
+        xpos = sim.data.geom_xpos[sim.index.robot_geom, :2]
+        np.testing.assert_array_equal(xpos, start)  # bodies at the origin: geom position = qpos exactly
     monkeypatch.setenv("SWARM_MJ_CACHE", str(tmp_path / "empty"))
     a = Simulation(sc).run()  # cache miss: compiled from the spec
     b = Simulation(sc).run()  # cache hit: loaded from the MJB file
