@@ -234,7 +234,7 @@ def metric_views(results: list[RunResult], prefixes: list[str]) -> list[rrb.Time
             axis_y=rrb.ScalarAxis(range=bounds, zoom_lock=False) if bounds else None,
             # Top right: most series fall from their start values, so that corner is the emptiest.
             # A plot of one series is named by its title and needs no legend over its data.
-            plot_legend=rrb.PlotLegend(corner=rrb.Corner2D.RightTop, visible=len(shown) > 1),
+            plot_legend=rrb.PlotLegend(corner=rrb.Corner2D.RightTop, visible=len(shown) * len(prefixes) > 1),
         ))
     return views
 

@@ -47,3 +47,18 @@ def test_outputs_hold_both_runs(tmp_path, head_on_text):
         "/metrics/contact/min_distance",
         "/metrics/ideal/min_distance",
     } <= entities
+
+
+def test_comparison_blueprint_plots_both_runs_in_each_plot(tmp_path, head_on_text):
+    from test_record import _blueprint_views
+
+    cmp = compare(parse_scenario(head_on_text, "headon.yaml"), [0])
+    paths = {p.name: p for p in write_outputs(cmp, tmp_path)}
+    views = _blueprint_views(paths["compare.rrd"]).values()
+    assert sum(v.get("class") == "2D" for v in views) == 2  # one world per run, side by side
+    plots = [v for v in views if v.get("class") == "TimeSeries"]
+    assert len(plots) > 1
+    for plot in plots:
+        runs = {m.split("/")[1] for m in plot["contents"]}
+        assert runs == {"contact", "ideal"}, plot["name"]
+        assert plot["legend"]  # two runs: the legend tells them apart
