@@ -218,6 +218,38 @@ def y_range(results: list[RunResult], title: str, names: tuple[str, ...]) -> tup
     return _padded(min(0.0, float(v.min())), float(v.max()))
 
 
+# Where a legend may go, in order of preference (falling series leave the top right empty most often).
+LEGEND_CORNERS = ("RightTop", "LeftTop", "RightBottom", "LeftBottom")
+LEGEND_WIDTH = 0.45  # of the plot's width, about what a legend of metric names covers
+LEGEND_ROW = 0.13  # of the plot's height per legend entry, in a plot about 230 px high
+
+
+def legend_corner(results: list[RunResult], names: tuple[str, ...], bounds: tuple[float, float] | None,
+                  entries: int) -> str:
+    """The corner of a plot whose legend box (``entries`` rows) covers the fewest of its samples."""
+    if bounds is None:
+        return LEGEND_CORNERS[0]
+    lo, hi = bounds
+    height = min(0.9, LEGEND_ROW * entries + 0.04)
+    covered = dict.fromkeys(LEGEND_CORNERS, 0)
+    for result in results:
+        t = np.asarray(result.times, dtype=np.float64)
+        if len(t) < 2:
+            continue
+        x = (t - t[0]) / (t[-1] - t[0])  # (T,) in [0, 1]
+        for name in names:
+            y = (np.asarray(result.metrics.get(name, []), dtype=np.float64) - lo) / (hi - lo)  # (T,)
+            if y.shape != x.shape:
+                continue
+            right, top = x >= 1 - LEGEND_WIDTH, y >= 1 - height
+            left, bottom = x <= LEGEND_WIDTH, y <= height
+            covered["RightTop"] += int(np.sum(right & top))
+            covered["LeftTop"] += int(np.sum(left & top))
+            covered["RightBottom"] += int(np.sum(right & bottom))
+            covered["LeftBottom"] += int(np.sum(left & bottom))
+    return min(LEGEND_CORNERS, key=lambda c: (covered[c], LEGEND_CORNERS.index(c)))
+
+
 def metric_views(results: list[RunResult], prefixes: list[str]) -> list[rrb.TimeSeriesView]:
     """One plot per entry of :data:`METRIC_VIEWS` that the runs have data for; ``prefixes`` are the
     runs' metric paths (``metrics`` or ``metrics/<label>``)."""
@@ -228,13 +260,15 @@ def metric_views(results: list[RunResult], prefixes: list[str]) -> list[rrb.Time
         if not shown:
             continue
         bounds = y_range(results, title, shown)
+        entries = len(shown) * len(prefixes)
+        corner = legend_corner(results, shown, bounds, entries)
         views.append(rrb.TimeSeriesView(
             name=title, origin=METRICS,
             contents=[f"{prefix}/{n}" for prefix in prefixes for n in shown],
             axis_y=rrb.ScalarAxis(range=bounds, zoom_lock=False) if bounds else None,
-            # Top right: most series fall from their start values, so that corner is the emptiest.
-            # A plot of one series is named by its title and needs no legend over its data.
-            plot_legend=rrb.PlotLegend(corner=rrb.Corner2D.RightTop, visible=len(shown) * len(prefixes) > 1),
+            # In the corner its data leaves emptiest; a plot of one series is named by its title
+            # and needs no legend over its data.
+            plot_legend=rrb.PlotLegend(corner=getattr(rrb.Corner2D, corner), visible=entries > 1),
         ))
     return views
 

@@ -309,3 +309,17 @@ def test_reference_region_and_walls_stand_out_on_the_dark_viewer(rrd: Path) -> N
         for packed in colours:
             r, g, b = (packed >> 24) & 255, (packed >> 16) & 255, (packed >> 8) & 255
             assert 0.2126 * r + 0.7152 * g + 0.0722 * b > 128, entity  # relative luminance, 0-255
+
+
+def test_legend_goes_where_the_data_leaves_room() -> None:
+    from types import SimpleNamespace
+
+    from swarm_mj.record import legend_corner
+
+    t = np.linspace(0.0, 10.0, 201)
+    falling = SimpleNamespace(times=t, metrics={"e": 1.0 - t / 10.0})
+    rising = SimpleNamespace(times=t, metrics={"e": t / 10.0})
+    assert legend_corner([falling], ("e",), (0.0, 1.0), 2) == "RightTop"  # the preferred corner is free
+    assert legend_corner([rising], ("e",), (0.0, 1.0), 2) == "LeftTop"  # it rises into the top right
+    high = SimpleNamespace(times=t, metrics={"e": np.full_like(t, 0.95)})  # along the top
+    assert legend_corner([high], ("e",), (0.0, 1.0), 2) == "RightBottom"
