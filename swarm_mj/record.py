@@ -12,6 +12,8 @@ Entity paths::
                                                             the active set changes)
     world/velocities     Arrows2D over sim_time             v * VELOCITY_ARROW_SECONDS, from each robot
     world/reference      Points2D over sim_time             p_r
+    world/follow         Transform3D over sim_time          translation (p_r, 0): the frame of the view
+                                                            that follows the formation (it holds no data)
     world/region         LineStrips2D over sim_time         region boundary: outer and (if any) inner
                                                             ellipse, BOUNDARY_POINTS samples each
     metrics/<name>       Scalars over sim_time              each series of RunResult.metrics
@@ -19,8 +21,10 @@ Entity paths::
     info/scenario        TextDocument, static               the scenario's YAML text
     info/metadata        TextDocument, static               seed, dynamics, status, checks, versions
 
-The layout (:func:`blueprint`) puts the 2-D world on top, with fixed bounds holding the whole run
-(the walls stay put and the swarm never leaves the frame), beside the run's texts, and under it one
+The layout (:func:`blueprint`) puts two 2-D views on top: the world with fixed bounds holding the
+whole run (the walls stay put and the swarm never leaves the frame), and a view whose origin is the
+frame ``world/follow`` at p_r, so it follows the formation at a readable scale (rerun draws the
+world relative to a view's origin); beside them the run's texts, and under them one
 plot per kind and unit of metric (:data:`METRIC_VIEWS`), each with a y range computed from the run
 after its start transient (:data:`Y_RANGE_AFTER`). It uses only blueprint APIs present in rerun-sdk
 0.41 to 0.46 (``ScalarAxis``, ``PlotLegend``, ``VisualBounds2D``, panel ``state``), and asks for
@@ -63,6 +67,7 @@ WALLS = "world/walls"
 ROBOTS = "world/robots"
 VELOCITIES = "world/velocities"
 REFERENCE = "world/reference"
+FOLLOW = "world/follow"
 REGION = "world/region"
 METRICS = "metrics"
 EVENTS = "events"
@@ -79,6 +84,7 @@ REFERENCE_RGBA = (255, 200, 40, 255)  # amber
 REGION_RGBA = (235, 235, 235, 255)  # near white
 WALL_RGBA = (150, 150, 165, 255)  # light grey
 VIEW_MARGIN = 0.05  # of the span, around the world bounds and the plots' y ranges
+FOLLOW_MARGIN = 1.3  # the following view spans this many times the region's largest semi-axis
 # The y range of a plot covers the values from this time on (s; at most a tenth of the run): at t = 0
 # robots far outside the region give errors and efforts 10-100x their later values, which would
 # flatten the rest. The viewer still holds every sample (scroll or double-click to see them).
@@ -126,6 +132,7 @@ class EntityPaths(NamedTuple):
     robots: str = ROBOTS
     velocities: str = VELOCITIES
     reference: str = REFERENCE
+    follow: str = FOLLOW
     region: str = REGION
     metrics: str = METRICS
     events: str = EVENTS
@@ -145,6 +152,7 @@ def entity_paths(label: str | None = None) -> EntityPaths:
         robots=f"{WORLD}/{label}/robots",
         velocities=f"{WORLD}/{label}/velocities",
         reference=f"{WORLD}/{label}/reference",
+        follow=f"{WORLD}/{label}/follow",
         region=f"{WORLD}/{label}/region",
         metrics=f"{METRICS}/{label}",
         events=f"{EVENTS}/{label}",
@@ -185,6 +193,17 @@ def _padded(lo: float, hi: float) -> tuple[float, float]:
         lo, hi = lo - 0.5, hi + 0.5
     pad = VIEW_MARGIN * (hi - lo)
     return lo - pad, hi + pad
+
+
+def follow_bounds(results: list[RunResult]) -> tuple[tuple[float, float], tuple[float, float]]:
+    """x and y ranges, m, around p_r that hold the region at all times, with :data:`FOLLOW_MARGIN`."""
+    reach = 1.0
+    for result in results:
+        region = np.asarray(result.region, dtype=np.float64).reshape(-1, 5)
+        if len(region):
+            reach = max(reach, float(np.nanmax(region[:, :2])))
+    half = FOLLOW_MARGIN * reach
+    return (-half, half), (-half, half)
 
 
 def world_bounds(results: list[RunResult]) -> tuple[tuple[float, float], tuple[float, float]]:
@@ -283,19 +302,28 @@ def _texts(label: str = "") -> rrb.Tabs:
 
 
 def blueprint(result: RunResult | None = None) -> rrb.Blueprint:
-    """The viewer layout, paused: the 2-D world (fixed bounds that hold the whole run) above a grid
-    of metric plots (one per kind and unit, each with a y range that the start does not flatten)
-    and the run's texts. Without a result the views keep the viewer's automatic ranges."""
+    """The viewer layout, paused: two 2-D views, the world with fixed bounds that hold the whole run
+    and one that follows the reference point (its frame ``world/follow``) with bounds that hold the
+    region, beside the run's texts, above a grid of metric plots (one per kind and unit, each with
+    a y range that the start does not flatten). Without a result the views keep the viewer's
+    automatic ranges."""
     results = [result] if result is not None else []
-    bounds = (rrb.VisualBounds2D(x_range=world_bounds(results)[0], y_range=world_bounds(results)[1])
-              if results else None)
+    world = follow = None
+    if results:
+        x, y = world_bounds(results)
+        world = rrb.VisualBounds2D(x_range=x, y_range=y)
+        x, y = follow_bounds(results)
+        follow = rrb.VisualBounds2D(x_range=x, y_range=y)
     return rrb.Blueprint(
         rrb.Vertical(
             rrb.Horizontal(
-                rrb.Spatial2DView(name="swarm (m)", origin=WORLD, contents=f"{WORLD}/**",
-                                  visual_bounds=bounds),
+                rrb.Spatial2DView(name="whole run (m)", origin=WORLD, contents=f"{WORLD}/**",
+                                  visual_bounds=world),
+                # Its origin is the frame at p_r, so the world is drawn relative to the reference.
+                rrb.Spatial2DView(name="following p_r (m, relative)", origin=FOLLOW,
+                                  contents=f"{WORLD}/**", visual_bounds=follow),
                 _texts(),
-                column_shares=[4, 1],
+                column_shares=[5, 3, 2],
             ),
             rrb.Grid(*metric_views(results, [METRICS]), grid_columns=GRID_COLUMNS),
             row_shares=[2, 3],
@@ -407,6 +435,8 @@ def _log_series(rec: rr.RecordingStream, result: RunResult, idx: NDArray[np.intp
     ref = np.asarray(result.ref_positions, dtype=np.float64)[idx]  # (S, 2)
     ref32 = ref.astype(np.float32)
     _send_blocks(rec, paths.reference, t, 8, lambda b: rr.Points2D.columns(positions=ref32[b]))
+    ref3 = np.c_[ref, np.zeros(len(ref))].astype(np.float32)  # (S, 3)
+    _send_blocks(rec, paths.follow, t, 12, lambda b: rr.Transform3D.columns(translation=ref3[b]))
 
     # Every group's region (one group: the run's region); outer and, with a hole, inner boundary.
     g_regions = getattr(result, "group_regions", None)

@@ -15,6 +15,7 @@ from rerun.chunk import RrdReader
 
 from swarm_mj import parse_scenario
 from swarm_mj.expectations import METRICS
+from swarm_mj.figure import region_boundaries
 from swarm_mj.record import (
     APPLICATION_ID,
     BOUNDARY_POINTS,
@@ -261,7 +262,7 @@ def _blueprint_views(path: Path) -> dict[str, dict[str, Any]]:
         for column, key in [("ViewBlueprint:class_identifier", "class"),
                             ("ViewBlueprint:display_name", "name"), ("ViewContents:query", "contents"),
                             ("ScalarAxis:range", "y_range"), ("VisualBounds2D:range", "bounds"),
-                            ("PlotLegend:visible", "legend")]:
+                            ("PlotLegend:visible", "legend"), ("ViewBlueprint:space_origin", "origin")]:
             if column in batch.schema.names:
                 value = batch.column(column).to_pylist()[0]
                 view[key] = value[0] if key not in ("contents",) and len(value) == 1 else value
@@ -292,13 +293,30 @@ def test_blueprint_plots_metrics_by_kind_on_ranges_that_hold_them(rrd: Path, res
 
 
 def test_blueprint_world_view_frames_the_whole_run(rrd: Path, result: RunResult) -> None:
-    (world,) = [v for v in _blueprint_views(rrd).values() if v.get("class") == "2D"]
+    (world,) = [v for v in _blueprint_views(rrd).values() if v.get("origin") == "world"]
+    assert world["class"] == "2D"
     x0, x1 = world["bounds"]["x_range"]
     y0, y1 = world["bounds"]["y_range"]
     for points in (result.positions.reshape(-1, 2), result.ref_positions):
         assert np.all((points[:, 0] > x0) & (points[:, 0] < x1) & (points[:, 1] > y0) & (points[:, 1] < y1))
     wall = result.scenario.walls[0]
     assert x1 >= wall.center[0] + wall.size[0] / 2  # the wall far ahead is in frame
+
+
+def test_follow_view_is_centred_on_the_reference_and_holds_the_region(rrd: Path, result: RunResult) -> None:
+    from swarm_mj.record import FOLLOW
+
+    (view,) = [v for v in _blueprint_views(rrd).values() if v.get("origin") == FOLLOW]
+    assert view["class"] == "2D" and view["contents"] == ["world/**"]  # the world, seen from p_r
+    times, translations = _column(rrd, FOLLOW, "Transform3D:translation")
+    np.testing.assert_allclose(times, result.times, atol=1e-9)
+    translations = np.asarray(translations).reshape(-1, 3)  # one per row
+    np.testing.assert_allclose(translations[:, :2], result.ref_positions, rtol=1e-6, atol=1e-5)
+    np.testing.assert_array_equal(translations[:, 2], 0.0)
+    (x0, x1), (y0, y1) = view["bounds"]["x_range"], view["bounds"]["y_range"]
+    outer, _, _ = region_boundaries(result.region, result.ref_positions)
+    rel = outer - result.ref_positions[:, None, :]  # (T, P, 2), relative to p_r
+    assert np.all((rel[..., 0] > x0) & (rel[..., 0] < x1) & (rel[..., 1] > y0) & (rel[..., 1] < y1))
 
 
 def test_reference_region_and_walls_stand_out_on_the_dark_viewer(rrd: Path) -> None:
