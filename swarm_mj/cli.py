@@ -32,9 +32,13 @@ from swarm_mj.config import (
     scenario_path,
 )
 from swarm_mj.inputs import LIMITS, InputError, check_regular, clip
+from swarm_mj.progress import Progress
 
 if TYPE_CHECKING:
-    from swarm_mj.sim import RunResult
+    from swarm_mj.sim import ProgressFn, RunResult
+
+# Seconds of wall time between progress reports of one run: often for a bar, rarely for logs.
+BAR_EVERY, LINE_EVERY = 0.2, 2.0
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 
@@ -54,6 +58,8 @@ def _parser() -> argparse.ArgumentParser:
         + ", ".join(f"{limit.env} ({limit.default} {limit.unit})" for limit in LIMITS.values()) + ".",
     )
     p.add_argument("--debug", action="store_true", help="show Python tracebacks on errors")
+    p.add_argument("--version", action="version", version=_version(),
+                   help="print swarm_mj's version and those of mujoco, rerun-sdk and numpy")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=_Parser)
 
     run = sub.add_parser("run", help="run a scenario, check its expectations, print a summary",
@@ -80,6 +86,9 @@ def _parser() -> argparse.ArgumentParser:
                      help="times of the figure's panels, s (default: the scenario's figure_times)")
     run.add_argument("--video", type=Path, metavar="FILE.mp4",
                      help="write a short top-down video (needs the 'video' extra)")
+    run.add_argument("--video-view", choices=["follow", "world"], default="follow",
+                     help="follow: centred on the reference point, robots at a readable size "
+                     "(default); world: fixed bounds holding the whole run, walls still")
     run.add_argument("--save", type=Path, metavar="FILE.npz",
                      help="save the raw arrays (positions, velocities, region, metrics) for later figures")
     run.add_argument("--quiet", action="store_true", help="no progress on stderr")
@@ -164,6 +173,21 @@ def _parser() -> argparse.ArgumentParser:
                            "dynamics, duration, --set overrides) and check the final metrics match.")
     again.add_argument("summary_file", type=Path, metavar="SUMMARY.json")
     return p
+
+
+def _version() -> str:
+    from importlib import metadata
+
+    from swarm_mj import __version__
+
+    def installed(name: str) -> str:
+        try:
+            return metadata.version(name)
+        except metadata.PackageNotFoundError:
+            return "not installed"
+
+    deps = ", ".join(f"{name} {installed(name)}" for name in ("mujoco", "rerun-sdk", "numpy"))
+    return f"swarm-mj {__version__} ({deps})"
 
 
 MAX_SEED = 2**63 - 1  # seeds are stored as int64 (npz, summaries)
@@ -294,15 +318,16 @@ def _float_list(text: str) -> list[float]:
     return times
 
 
-def _progress(name: str, dynamics: str):  # type: ignore[no-untyped-def]
-    def report(t: float, duration: float, sample: dict[str, float]) -> None:
-        sys.stderr.write(
-            f"{name} [{dynamics}] t={t:6.2f}/{duration:g} s ({100 * t / duration:3.0f}%)  "
-            f"inside={sample['inside_fraction']:.2f}  min_dist={sample['min_distance']:.2f} m\n"
-        )
-        sys.stderr.flush()
+def _run_progress(name: str, dynamics: str, duration: float) -> tuple[Progress, ProgressFn]:
+    """A bar over simulated time on a terminal, else a plain line every report."""
+    bar = Progress(f"{name} [{dynamics}]", duration, "sim s")
 
-    return report
+    def report(t: float, total: float, sample: dict[str, float]) -> None:
+        values = f"inside={sample['inside_fraction']:.2f}  min_dist={sample['min_distance']:.2f} m"
+        bar.update(round(t, 2), values,
+                   plain=f"{name} [{dynamics}] t={t:6.2f}/{total:g} s ({100 * t / total:3.0f}%)  {values}")
+
+    return bar, report
 
 
 def _write_json(path: Path, doc: object) -> None:
@@ -361,14 +386,19 @@ def _run_seeds(args: argparse.Namespace, scenario: Scenario) -> int:
     from swarm_mj.sim import run_scenario
 
     rows, summaries = [], []
-    for seed in args.seeds:
+    bar = None if args.quiet else Progress(f"{scenario.name} seeds", len(args.seeds), "seeds")
+    for k, seed in enumerate(args.seeds):
         result = run_scenario(scenario, dynamics=args.dynamics, seed=seed, duration=args.duration)
         summaries.append(_summary(result, args))
         cells = ["-" if c.observed is None else f"{c.observed:.3g}{'' if c.passed else '!'}"
                  for c in result.checks]
         rows.append([str(seed), result.status, *cells, "PASS" if result.passed else "FAIL"])
-        if not args.quiet:
-            sys.stderr.write(f"seed {seed}: {rows[-1][-1]} ({result.wall_time:.1f} s)\n")
+        if bar is not None:
+            passed = sum(r[-1] == "PASS" for r in rows)
+            bar.update(k + 1, f"{passed}/{k + 1} passed", force=True,
+                       plain=f"seed {seed}: {rows[-1][-1]} ({result.wall_time:.1f} s)")
+    if bar is not None:
+        bar.close()
     header = ["seed", "status", *[c.expectation.text for c in result.checks], "result"]
     widths = [max(len(h), *(len(r[k]) for r in rows)) for k, h in enumerate(header)]
     print(f"{scenario.name}  dynamics={result.scenario.simulation.dynamics}  (! marks a failed check; "
@@ -394,8 +424,14 @@ def _run_one(args: argparse.Namespace, scenario: Scenario) -> int:
 
     sim = Simulation(scenario, dynamics=args.dynamics, seed=args.seed, duration=args.duration)
     sc = sim.scenario
-    progress = None if args.quiet else _progress(sc.name, sc.simulation.dynamics)
-    result = sim.run(progress=progress)
+    if args.quiet:
+        result = sim.run()
+    else:
+        bar, report = _run_progress(sc.name, sc.simulation.dynamics, sc.simulation.duration)
+        try:
+            result = sim.run(progress=report, progress_every=BAR_EVERY if bar.bar else LINE_EVERY)
+        finally:
+            bar.close()
     outputs_ok = _write_outputs(args, result)
     print(f"{sc.name}  seed={sc.seed}  dynamics={sc.simulation.dynamics}  status={result.status}  "
           f"simulated={result.times[-1] if len(result.times) else 0:.2f} s  wall={result.wall_time:.1f} s")
@@ -434,11 +470,19 @@ def cmd_compare(args: argparse.Namespace) -> int:
     _check_outputs(*((f"--out {args.out}:", args.out / name) for name in
                      ("table.csv", "table.json", "compare.rrd", "metrics.png")))
 
-    def progress(text: str) -> None:
-        if not args.quiet:
-            sys.stderr.write(text + "\n")
+    bar = Progress(f"{scenario.name} contact vs ideal", len(args.seeds), "seeds")
+    done = 0
 
-    result = compare(scenario, args.seeds, progress)
+    def progress(text: str) -> None:
+        nonlocal done
+        done += 1
+        if not args.quiet:
+            bar.update(done, text.partition(": ")[2], plain=text, force=True)
+
+    try:
+        result = compare(scenario, args.seeds, progress)
+    finally:
+        bar.close()
     print(f"{scenario.name}: contact vs ideal over seeds {args.seeds[0]}-{args.seeds[-1]} "
           f"({len(args.seeds)} seeds; mean ± standard deviation)")
     print(format_table(result))
@@ -484,14 +528,27 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     def warn(line: str) -> None:
         sys.stderr.write(line + "\n")
 
-    report = None if args.quiet else warn
+    bar = Progress(f"sweep {path.stem}", 1, "runs")
+
+    def report(line: str) -> None:
+        # sweep() reports "<finished>/<to do> runs ..." after each run; the bar reads those counts.
+        counts = re.match(r"(\d+)/(\d+) runs", line)
+        if counts and int(counts[2]) > 0:
+            bar.total = int(counts[2])
+            note = re.sub(r",? about \d+ s left", "", line[counts.end():]).strip(" ,")  # the bar has an ETA
+            bar.update(int(counts[1]), note, plain=line, force=True)
+        else:
+            bar.update(0, line, plain=line, force=True)
+
     try:
         done, failed, skipped = sweep(text, str(path), grid, args.seeds, dynamics, args.out,
-                                      args.workers, args.ray, report, warn)
+                                      args.workers, args.ray, None if args.quiet else report, warn)
     except OSError as err:
         print(f"swarm-mj: error: --out {args.out}: not written ({reason(err)}); the rows before it are "
               "kept: run the same command again to resume", file=sys.stderr)
         return EXIT_FAILED
+    finally:
+        bar.close()
     print(f"{done} runs done now, {skipped} already in {args.out}, {failed} failed or not passed")
     return EXIT_OK
 
@@ -559,7 +616,7 @@ def _write_outputs(args: argparse.Namespace, result: RunResult) -> bool:
     def video(path: Path) -> Path:
         from swarm_mj.video import write_video
 
-        return write_video(result, path)
+        return write_video(result, path, view=args.video_view)
 
     times = args.panel_times or result.scenario.figure_times or None
     if times:

@@ -898,11 +898,13 @@ def parse_scenario(
 
 
 def load_scenario(path: str | Path, overrides: dict[str, str] | None = None) -> Scenario:
-    """Load a scenario from a YAML file. Raises :class:`ScenarioError` with a one-line message.
+    """Load a scenario from a YAML file, or a shipped one by name (``"smoke"``, see
+    :func:`scenario_path`). Raises :class:`ScenarioError` with a one-line message.
 
     The file must be a regular file within ``SWARM_MJ_MAX_FILE_BYTES`` (a FIFO is refused, not
     waited on) and UTF-8 text.
     """
+    path = scenario_path(path) if isinstance(path, str) else Path(path)
     try:
         text = decode_text(read_input(path, LIMITS["file_bytes"], "scenario file"), path)
     except InputError as err:
@@ -1036,7 +1038,9 @@ def load_summary(path: str | Path) -> list[tuple[RunRecord, Scenario]]:
     return out
 
 
-SCENARIO_DIR = Path(__file__).resolve().parent.parent / "scenarios"
+# The shipped scenarios are package data: swarm_mj/scenarios is a link to the repository's top-level
+# scenarios/ folder, which the wheel build follows and copies (pyproject package-data).
+SCENARIO_DIR = Path(__file__).resolve().parent / "scenarios"
 
 
 def scenario_path(name_or_path: str) -> Path:

@@ -12,12 +12,23 @@ Entity paths::
                                                             the active set changes)
     world/velocities     Arrows2D over sim_time             v * VELOCITY_ARROW_SECONDS, from each robot
     world/reference      Points2D over sim_time             p_r
+    world/follow         Transform3D over sim_time          translation (p_r, 0): the frame of the view
+                                                            that follows the formation (it holds no data)
     world/region         LineStrips2D over sim_time         region boundary: outer and (if any) inner
                                                             ellipse, BOUNDARY_POINTS samples each
     metrics/<name>       Scalars over sim_time              each series of RunResult.metrics
     events               TextLog, at the last sample        why the run stopped, if it did not complete
     info/scenario        TextDocument, static               the scenario's YAML text
     info/metadata        TextDocument, static               seed, dynamics, status, checks, versions
+
+The layout (:func:`blueprint`) puts two 2-D views on top: the world with fixed bounds holding the
+whole run (the walls stay put and the swarm never leaves the frame), and a view whose origin is the
+frame ``world/follow`` at p_r, so it follows the formation at a readable scale (rerun draws the
+world relative to a view's origin); beside them the run's texts, and under them one
+plot per kind and unit of metric (:data:`METRIC_VIEWS`), each with a y range computed from the run
+after its start transient (:data:`Y_RANGE_AFTER`). It uses only blueprint APIs present in rerun-sdk
+0.41 to 0.46 (``ScalarAxis``, ``PlotLegend``, ``VisualBounds2D``, panel ``state``), and asks for
+the paused time panel only where the SDK has it.
 
 Reproducibility: the recording id is derived from the scenario name, seed and dynamics, the
 ``log_time`` and ``log_tick`` timelines are off, the wall-clock start-time property is not sent and
@@ -32,6 +43,8 @@ from __future__ import annotations
 import errno
 import gc
 import inspect
+import os
+import shutil
 import sys
 import uuid
 from collections.abc import Callable
@@ -47,15 +60,7 @@ import yaml
 from numpy.typing import NDArray
 
 from swarm_mj.atomic import atomic_path, captured_stderr, os_error_in, reason
-from swarm_mj.figure import (
-    BOUNDARY_POINTS,
-    INACTIVE_RGBA,
-    REFERENCE_RGBA,
-    REGION_RGBA,
-    WALL_RGBA,
-    region_boundaries,
-    run_colors,
-)
+from swarm_mj.figure import BOUNDARY_POINTS, INACTIVE_RGBA, region_boundaries, run_bounds, run_colors
 from swarm_mj.sim import RunResult
 
 APPLICATION_ID = "swarm_mj"
@@ -66,6 +71,7 @@ WALLS = "world/walls"
 ROBOTS = "world/robots"
 VELOCITIES = "world/velocities"
 REFERENCE = "world/reference"
+FOLLOW = "world/follow"
 REGION = "world/region"
 METRICS = "metrics"
 EVENTS = "events"
@@ -77,6 +83,48 @@ VELOCITY_ARROW_SECONDS = 0.2  # an arrow is the distance covered in this time, m
 REGION_LINE_RADIUS = 0.05  # m
 ARROW_RADIUS = 0.03  # m
 REFERENCE_RADIUS = 0.3  # m
+# The viewer's background is dark: light colours for what the paper-style figure draws in black.
+REFERENCE_RGBA = (255, 200, 40, 255)  # amber
+REGION_RGBA = (235, 235, 235, 255)  # near white
+WALL_RGBA = (150, 150, 165, 255)  # light grey
+VIEW_MARGIN = 0.05  # of the span, around the world bounds and the plots' y ranges
+FOLLOW_MARGIN = 1.3  # the following view spans this many times the region's largest semi-axis
+# The y range of a plot covers the values from this time on (s; at most a tenth of the run): at t = 0
+# robots far outside the region give errors and efforts 10-100x their later values, which would
+# flatten the rest. The viewer still holds every sample (scroll or double-click to see them).
+Y_RANGE_AFTER = 1.0
+
+# The metric plots: (title, metrics), one plot per kind and unit; merge_time (a single instant) is in
+# the run's text instead.
+METRIC_VIEWS: tuple[tuple[str, tuple[str, ...]], ...] = (
+    ("formation (fractions)", ("inside_fraction", "saturated_fraction", "mean_sq_radius")),
+    ("coverage: largest gap (spacings)", ("largest_gap", "density_change")),
+    ("density (robots/m²)", ("density",)),
+    ("distances (m)", ("min_distance", "max_violation", "mean_range")),
+    ("velocity errors (m/s)", ("mean_speed_error", "consensus_error")),
+    ("estimation errors (m/s²)", ("estimation_error", "estimation_error_isolated")),
+    ("effort (m²/s⁴) and ‖Φ̂‖", ("control_effort", "weight_norm")),
+    ("contact force (N)", ("contact_force",)),
+    ("contacts (count)", ("robot_robot_contacts", "robot_wall_contacts", "wall_penetrations")),
+    ("live robots", ("live_robots",)),
+)
+# Fractions are read on [0, FRACTION_TOP] whatever the run's values; mean_sq_radius starts far above 1
+# while robots approach, and its interesting part is its fall to 0.5 (an even fill).
+FRACTION_VIEWS = frozenset({"formation (fractions)"})
+FRACTION_TOP = 1.2
+GRID_COLUMNS = 5  # the metric plots in two rows under the world
+# Line colours by position within a plot (a plot's series never share one): Okabe-Ito, which stays
+# distinct for colour-blind readers and on a dark background.
+SERIES_RGB = ((86, 180, 233), (230, 159, 0), (0, 158, 115), (240, 228, 66), (204, 121, 167),
+              (213, 94, 0), (0, 114, 178))
+
+
+def series_color(name: str, run: int = 0) -> tuple[int, int, int]:
+    """The line colour of metric ``name`` of the ``run``-th run in a recording."""
+    for _, names in METRIC_VIEWS:
+        if name in names:
+            return SERIES_RGB[(names.index(name) + run * len(names)) % len(SERIES_RGB)]
+    return SERIES_RGB[run % len(SERIES_RGB)]
 
 # Whether this rerun-sdk's blueprint can open the viewer paused (see time_panel).
 TIME_PANEL_HAS_PLAY_STATE = "play_state" in inspect.signature(rrb.TimePanel).parameters
@@ -88,6 +136,7 @@ class EntityPaths(NamedTuple):
     robots: str = ROBOTS
     velocities: str = VELOCITIES
     reference: str = REFERENCE
+    follow: str = FOLLOW
     region: str = REGION
     metrics: str = METRICS
     events: str = EVENTS
@@ -107,6 +156,7 @@ def entity_paths(label: str | None = None) -> EntityPaths:
         robots=f"{WORLD}/{label}/robots",
         velocities=f"{WORLD}/{label}/velocities",
         reference=f"{WORLD}/{label}/reference",
+        follow=f"{WORLD}/{label}/follow",
         region=f"{WORLD}/{label}/region",
         metrics=f"{METRICS}/{label}",
         events=f"{EVENTS}/{label}",
@@ -125,34 +175,165 @@ def recording_id(name: str, seed: int, dynamics: str) -> str:
 
 
 def time_panel() -> rrb.TimePanel:
-    """The time panel on :data:`TIMELINE`, paused at the start where this rerun's blueprint can say so.
+    """The time panel on :data:`TIMELINE`, collapsed to its play bar (the streams list would take a
+    third of the window), paused at the start where this rerun's blueprint can say so.
 
     rerun-sdk 0.41-0.45 store the play state in the blueprint (``play_state``); 0.46 moved it out of
     the blueprint (its ``TimePanel`` takes ``state=`` for the panel's own expanded/collapsed state),
     so there the viewer's own default applies.
     """
     if TIME_PANEL_HAS_PLAY_STATE:
-        return rrb.TimePanel(timeline=TIMELINE, play_state="paused")
-    return rrb.TimePanel(timeline=TIMELINE)
+        return rrb.TimePanel(timeline=TIMELINE, play_state="paused", state="collapsed")
+    return rrb.TimePanel(timeline=TIMELINE, state="collapsed")
 
 
-def blueprint() -> rrb.Blueprint:
-    """The viewer layout: the 2-D world beside the metrics, with the run's texts under them; paused."""
+def _side_panels() -> tuple[rrb.BlueprintPanel, rrb.SelectionPanel]:
+    """The blueprint tree and the selection panel start collapsed, leaving the width to the views."""
+    return rrb.BlueprintPanel(state="collapsed"), rrb.SelectionPanel(state="collapsed")
+
+
+def _padded(lo: float, hi: float) -> tuple[float, float]:
+    if not hi > lo:
+        lo, hi = lo - 0.5, hi + 0.5
+    pad = VIEW_MARGIN * (hi - lo)
+    return lo - pad, hi + pad
+
+
+def follow_bounds(results: list[RunResult]) -> tuple[tuple[float, float], tuple[float, float]]:
+    """x and y ranges, m, around p_r that hold the region at all times, with :data:`FOLLOW_MARGIN`."""
+    reach = 1.0
+    for result in results:
+        region = np.asarray(result.region, dtype=np.float64).reshape(-1, 5)
+        if len(region):
+            reach = max(reach, float(np.nanmax(region[:, :2])))
+    half = FOLLOW_MARGIN * reach
+    return (-half, half), (-half, half)
+
+
+def world_bounds(results: list[RunResult]) -> tuple[tuple[float, float], tuple[float, float]]:
+    """x and y ranges, m, holding every robot, region boundary and wall of the runs at all times.
+
+    The 2-D view keeps these fixed bounds rather than following the reference: the walls stay put
+    and the whole path is in frame, at the price of a smaller swarm when it travels far (zoom in
+    the viewer; double-click returns to these bounds).
+    """
+    return run_bounds(*results, margin=VIEW_MARGIN)
+
+
+def y_range(results: list[RunResult], title: str, names: tuple[str, ...]) -> tuple[float, float] | None:
+    """The y range of one metric plot: its finite values after :data:`Y_RANGE_AFTER`, padded, from 0
+    (or below, for density_change); the fractions on a fixed range; None without data."""
+    values = []
+    for result in results:
+        t = np.asarray(result.times, dtype=np.float64)
+        if len(t) == 0:
+            continue
+        after = t >= min(Y_RANGE_AFTER, 0.1 * float(t[-1]))
+        for name in names:
+            if name in result.metrics:
+                v = np.asarray(result.metrics[name], dtype=np.float64)[after]
+                values.append(v[np.isfinite(v)])
+    v = np.concatenate(values) if values else np.zeros(0)
+    if len(v) == 0:
+        return None
+    if title in FRACTION_VIEWS:
+        return (-VIEW_MARGIN, FRACTION_TOP)
+    return _padded(min(0.0, float(v.min())), float(v.max()))
+
+
+# Where a legend may go, in order of preference (falling series leave the top right empty most often).
+LEGEND_CORNERS = ("RightTop", "LeftTop", "RightBottom", "LeftBottom")
+LEGEND_WIDTH = 0.45  # of the plot's width, about what a legend of metric names covers
+LEGEND_ROW = 0.13  # of the plot's height per legend entry, in a plot about 230 px high
+
+
+def legend_corner(results: list[RunResult], names: tuple[str, ...], bounds: tuple[float, float] | None,
+                  entries: int) -> str:
+    """The corner of a plot whose legend box (``entries`` rows) covers the fewest of its samples."""
+    if bounds is None:
+        return LEGEND_CORNERS[0]
+    lo, hi = bounds
+    height = min(0.9, LEGEND_ROW * entries + 0.04)
+    covered = dict.fromkeys(LEGEND_CORNERS, 0)
+    for result in results:
+        t = np.asarray(result.times, dtype=np.float64)
+        if len(t) < 2:
+            continue
+        x = (t - t[0]) / (t[-1] - t[0])  # (T,) in [0, 1]
+        for name in names:
+            y = (np.asarray(result.metrics.get(name, []), dtype=np.float64) - lo) / (hi - lo)  # (T,)
+            if y.shape != x.shape:
+                continue
+            right, top = x >= 1 - LEGEND_WIDTH, y >= 1 - height
+            left, bottom = x <= LEGEND_WIDTH, y <= height
+            covered["RightTop"] += int(np.sum(right & top))
+            covered["LeftTop"] += int(np.sum(left & top))
+            covered["RightBottom"] += int(np.sum(right & bottom))
+            covered["LeftBottom"] += int(np.sum(left & bottom))
+    return min(LEGEND_CORNERS, key=lambda c: (covered[c], LEGEND_CORNERS.index(c)))
+
+
+def metric_views(results: list[RunResult], prefixes: list[str]) -> list[rrb.TimeSeriesView]:
+    """One plot per entry of :data:`METRIC_VIEWS` that the runs have data for; ``prefixes`` are the
+    runs' metric paths (``metrics`` or ``metrics/<label>``)."""
+    present = set().union(*(r.metrics for r in results)) if results else set()
+    views = []
+    for title, names in METRIC_VIEWS:
+        shown = tuple(n for n in names if n in present)
+        if not shown:
+            continue
+        bounds = y_range(results, title, shown)
+        entries = len(shown) * len(prefixes)
+        corner = legend_corner(results, shown, bounds, entries)
+        views.append(rrb.TimeSeriesView(
+            name=title, origin=METRICS,
+            contents=[f"{prefix}/{n}" for prefix in prefixes for n in shown],
+            axis_y=rrb.ScalarAxis(range=bounds, zoom_lock=False) if bounds else None,
+            # In the corner its data leaves emptiest; a plot of one series is named by its title
+            # and needs no legend over its data.
+            plot_legend=rrb.PlotLegend(corner=getattr(rrb.Corner2D, corner), visible=entries > 1),
+        ))
+    return views
+
+
+def _texts(label: str = "") -> rrb.Tabs:
+    meta = METADATA if not label else entity_paths(label).metadata
+    return rrb.Tabs(
+        rrb.TextDocumentView(name="run", origin=meta),
+        rrb.TextDocumentView(name="scenario", origin=SCENARIO_TEXT),
+        rrb.TextLogView(name="events", origin=EVENTS),
+    )
+
+
+def blueprint(result: RunResult | None = None) -> rrb.Blueprint:
+    """The viewer layout, paused: two 2-D views, the world with fixed bounds that hold the whole run
+    and one that follows the reference point (its frame ``world/follow``) with bounds that hold the
+    region, beside the run's texts, above a grid of metric plots (one per kind and unit, each with
+    a y range that the start does not flatten). Without a result the views keep the viewer's
+    automatic ranges."""
+    results = [result] if result is not None else []
+    world = follow = None
+    if results:
+        x, y = world_bounds(results)
+        world = rrb.VisualBounds2D(x_range=x, y_range=y)
+        x, y = follow_bounds(results)
+        follow = rrb.VisualBounds2D(x_range=x, y_range=y)
     return rrb.Blueprint(
-        rrb.Horizontal(
-            rrb.Spatial2DView(name="swarm", origin=WORLD, contents=f"{WORLD}/**"),
-            rrb.Vertical(
-                rrb.TimeSeriesView(name="metrics", origin=METRICS, contents=f"{METRICS}/**"),
-                rrb.Tabs(
-                    rrb.TextDocumentView(name="run", origin=METADATA),
-                    rrb.TextDocumentView(name="scenario", origin=SCENARIO_TEXT),
-                    rrb.TextLogView(name="events", origin=EVENTS),
-                ),
-                row_shares=[3, 1],
+        rrb.Vertical(
+            rrb.Horizontal(
+                rrb.Spatial2DView(name="whole run (m)", origin=WORLD, contents=f"{WORLD}/**",
+                                  visual_bounds=world),
+                # Its origin is the frame at p_r, so the world is drawn relative to the reference.
+                rrb.Spatial2DView(name="following p_r (m, relative)", origin=FOLLOW,
+                                  contents=f"{WORLD}/**", visual_bounds=follow),
+                _texts(),
+                column_shares=[5, 3, 2],
             ),
-            column_shares=[3, 2],
+            rrb.Grid(*metric_views(results, [METRICS]), grid_columns=GRID_COLUMNS),
+            row_shares=[2, 3],
         ),
         time_panel(),
+        *_side_panels(),
     )
 
 
@@ -206,7 +387,7 @@ def _metadata_text(result: RunResult, samples: int, every: int) -> str:
 
 
 def _log_static(rec: rr.RecordingStream, result: RunResult, samples: int, every: int,
-                paths: EntityPaths = DEFAULT_PATHS, label: str = "") -> None:
+                paths: EntityPaths = DEFAULT_PATHS, label: str = "", run: int = 0) -> None:
     sc = result.scenario
     n = sc.robots.count
 
@@ -226,7 +407,8 @@ def _log_static(rec: rr.RecordingStream, result: RunResult, samples: int, every:
                                                     labels="p_r", show_labels=False))
     static(paths.region, rr.LineStrips2D.from_fields(radii=REGION_LINE_RADIUS, colors=REGION_RGBA))
     for name in result.metrics:
-        static(f"{paths.metrics}/{name}", rr.SeriesLines(names=f"{label} {name}".strip()))
+        static(f"{paths.metrics}/{name}", rr.SeriesLines(names=f"{label} {name}".strip(),
+                                                         colors=series_color(name, run)))
 
 
 def _log_series(rec: rr.RecordingStream, result: RunResult, idx: NDArray[np.intp],
@@ -257,6 +439,8 @@ def _log_series(rec: rr.RecordingStream, result: RunResult, idx: NDArray[np.intp
     ref = np.asarray(result.ref_positions, dtype=np.float64)[idx]  # (S, 2)
     ref32 = ref.astype(np.float32)
     _send_blocks(rec, paths.reference, t, 8, lambda b: rr.Points2D.columns(positions=ref32[b]))
+    ref3 = np.c_[ref, np.zeros(len(ref))].astype(np.float32)  # (S, 3)
+    _send_blocks(rec, paths.follow, t, 12, lambda b: rr.Transform3D.columns(translation=ref3[b]))
 
     # Every group's region (one group: the run's region); outer and, with a hole, inner boundary.
     g_regions = getattr(result, "group_regions", None)
@@ -300,12 +484,40 @@ def _log_event(rec: rr.RecordingStream, result: RunResult, paths: EntityPaths = 
                  lambda b: rr.TextLog.columns(text=[text], level=[level]))
 
 
+def estimated_bytes(result: RunResult, record_every: int = 1) -> int:
+    """About how large the recording of ``result`` is, bytes: float32 positions and velocity arrows
+    (16 bytes per robot and sample; rerun does not compress them), the region's boundary strips and
+    8 bytes per metric and sample, plus the blueprint and texts."""
+    samples = len(_sample_indices(len(result.times), record_every))
+    n = result.positions.shape[1] if result.positions.ndim == 3 else 0
+    groups = np.asarray(getattr(result, "group_regions", np.zeros((0, 1, 5)))).shape[1] or 1
+    per_sample = 16 * n + groups * 2 * 8 * (BOUNDARY_POINTS + 1) + 8 * len(result.metrics) + 8
+    return samples * per_sample + 256 * 1024
+
+
+def _check_room(path: Path, needed: int) -> None:
+    """Refuse, as a full disk, a recording that cannot fit where it is to go.
+
+    rerun 0.46's file sink can block for good inside ``save`` when the disk fills under it (seen in
+    the full-disk tests), so a write that is sure to fail is not started. Half the estimate is the
+    bar: the estimate is close to the real size, and a disk that fills during the write is still
+    reported by the sink's own error path.
+    """
+    try:
+        free = shutil.disk_usage(path.parent if str(path.parent) else Path(".")).free
+    except OSError:
+        return  # the folder's own error comes from the write itself
+    if free < needed // 2:
+        raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))  # as the write itself would say
+
+
 def _write(path: str | Path, rec_id: str, name: str, layout: rrb.Blueprint,
            runs: list[tuple[RunResult, EntityPaths, str]], record_every: int) -> Path:
     """One recording file holding ``runs``; written under a temporary name, then renamed."""
     if record_every < 1:
         raise ValueError(f"record_every must be >= 1, got {record_every!r}")
     path = Path(path)
+    _check_room(path, sum(estimated_bytes(result, record_every) for result, _, _ in runs))
     with atomic_path(path) as tmp:
         # rerun's file sink runs in a native thread: a failed write (a full disk) surfaces as its log
         # lines on fd 2 and, at best, a RuntimeError from flush. Gather both into one OSError.
@@ -322,9 +534,9 @@ def _write(path: str | Path, rec_id: str, name: str, layout: rrb.Blueprint,
                     sink_error = err
                 if sink_error is None:
                     rec.send_recording_name(name)
-                    for result, paths, label in runs:
+                    for run, (result, paths, label) in enumerate(runs):
                         idx = _sample_indices(len(result.times), record_every)
-                        _log_static(rec, result, len(idx), record_every, paths, label)
+                        _log_static(rec, result, len(idx), record_every, paths, label, run)
                         if len(idx):
                             _log_series(rec, result, idx, paths)
                         _log_event(rec, result, paths)
@@ -368,21 +580,30 @@ def write_rrd(result: RunResult, path: str | Path, record_every: int = 1) -> Pat
     sc = result.scenario
     dynamics = sc.simulation.dynamics
     return _write(path, recording_id(sc.name, sc.seed, dynamics),
-                  f"{sc.name or 'scenario'} (seed {sc.seed}, {dynamics})", blueprint(),
+                  f"{sc.name or 'scenario'} (seed {sc.seed}, {dynamics})", blueprint(result),
                   [(result, DEFAULT_PATHS, "")], record_every)
 
 
-def comparison_blueprint(labels: list[str]) -> rrb.Blueprint:
-    """Side-by-side 2-D views, one per run (walls in each), above the metrics of all runs."""
-    views = [rrb.Spatial2DView(name=label, origin=WORLD, contents=[f"{WORLD}/{label}/**", f"{WALLS}/**"])
+def comparison_blueprint(labels: list[str], runs: list[RunResult] | None = None) -> rrb.Blueprint:
+    """Side-by-side 2-D views, one per run (walls in each, the same fixed bounds), above the metric
+    plots of :func:`blueprint`, each holding every run's series."""
+    results = list(runs or [])
+    bounds = None
+    if results:
+        x, y = world_bounds(results)
+        bounds = rrb.VisualBounds2D(x_range=x, y_range=y)
+    views = [rrb.Spatial2DView(name=label, origin=WORLD, contents=[f"{WORLD}/{label}/**", f"{WALLS}/**"],
+                               visual_bounds=bounds)
              for label in labels]
     return rrb.Blueprint(
         rrb.Vertical(
             rrb.Horizontal(*views),
-            rrb.TimeSeriesView(name="metrics", origin=METRICS, contents=f"{METRICS}/**"),
-            row_shares=[3, 2],
+            rrb.Grid(*metric_views(results, [f"{METRICS}/{label}" for label in labels]),
+                     grid_columns=GRID_COLUMNS),
+            row_shares=[2, 3],
         ),
         time_panel(),
+        *_side_panels(),
     )
 
 
@@ -396,5 +617,6 @@ def write_comparison_rrd(runs: dict[str, RunResult], path: str | Path, record_ev
         raise ValueError("no runs to record")
     first = next(iter(runs.values())).scenario
     return _write(path, recording_id(first.name, first.seed, "+".join(runs)),
-                  f"{first.name} (seed {first.seed}): {' vs '.join(runs)}", comparison_blueprint(list(runs)),
+                  f"{first.name} (seed {first.seed}): {' vs '.join(runs)}",
+                  comparison_blueprint(list(runs), list(runs.values())),
                   [(result, entity_paths(label), label) for label, result in runs.items()], record_every)

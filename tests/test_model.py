@@ -24,7 +24,8 @@ walls:
 def test_every_element_is_named_systematically():
     sc = parse_scenario(WALLED, "walled.yaml")
     model = build_spec(sc).compile()
-    assert model.nbody == 1 + 3 + 1 and model.njnt == 6 and model.nu == 6
+    # world, the robots' parent "swarm", 3 robots, 1 wall
+    assert model.nbody == 1 + 1 + 3 + 1 and model.njnt == 6 and model.nu == 6
     names = {mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_JOINT, j) for j in range(model.njnt)}
     assert names == {f"robot{i}/{a}" for i in range(3) for a in "xy"}
     for i in range(3):
@@ -67,6 +68,42 @@ def test_checked_in_models_equal_what_the_builder_makes(path):
     mujoco.MjModel.from_xml_path(str(model_file))  # and it loads as MJCF
 
 
+@pytest.mark.parametrize("path", SHIPPED, ids=[p.stem for p in SHIPPED])
+def test_shipped_models_open_at_their_start(path):
+    """Loaded without its keyframe (mj_resetData), a model file is the start state: no contact,
+    positions equal to the keyframe's, and a light and a camera to look at it with."""
+    model = mujoco.MjModel.from_xml_path(str(ROOT / "models" / f"{path.stem}.xml"))
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    assert data.ncon == 0
+    n = load_scenario(path).robots.count
+    idx = index_model(model, n, 0)
+    np.testing.assert_allclose(data.qpos, model.key("start").qpos, atol=1e-5)  # 6 digits in the XML
+    p = data.qpos[idx.qpos]  # (N, 2)
+    gaps = np.linalg.norm(p[:, None] - p[None], axis=2)[np.triu_indices(n, 1)]
+    assert gaps.min() >= 2 * model.geom_size[idx.robot_geom, 0].max()
+    assert model.nlight >= 1 and model.ncam >= 1
+    assert (model.vis.global_.offwidth, model.vis.global_.offheight) == (1280, 720)
+
+
+def test_qpos_is_the_world_position_and_the_camera_follows_the_swarm():
+    sc = parse_scenario(WALLED, "walled.yaml")
+    model = build_spec(sc).compile()
+    data = mujoco.MjData(model)
+    idx = index_model(model, 3, 1)
+    rng = np.random.default_rng(0)
+    cam = model.camera("top").id
+    for _ in range(3):
+        p = rng.uniform(-30.0, 30.0, (3, 2))
+        data.qpos[idx.qpos] = p
+        mujoco.mj_forward(model, data)
+        bodies = [model.body(f"robot{i}").id for i in range(3)]
+        np.testing.assert_allclose(data.xpos[bodies, :2], p, atol=1e-12)
+        np.testing.assert_allclose(data.cam_xpos[cam, :2], p.mean(axis=0), atol=1e-9)  # equal masses
+        assert data.cam_xpos[cam, 2] > 10.0  # above the plane, looking down
+        np.testing.assert_allclose(data.cam_xmat[cam].reshape(3, 3)[:, 2], [0, 0, 1], atol=1e-12)
+
+
 def test_large_models_are_cached_and_the_cached_one_runs_the_same(tmp_path, monkeypatch):
     from swarm_mj.bench import scaled_scenario
     from swarm_mj.model import LARGE_SWARM, compiled_model
@@ -79,6 +116,14 @@ def test_large_models_are_cached_and_the_cached_one_runs_the_same(tmp_path, monk
     cached = compiled_model(sc)  # loaded from the file
     assert cached.nbody == fresh.nbody and cached.nu == fresh.nu and cached.nkey == 0
     np.testing.assert_array_equal(cached.geom_size, fresh.geom_size)
+    # One model for every seed: robots at the origin; the run puts them at its start, without contact.
+    np.testing.assert_array_equal(cached.qpos0, 0.0)
+    for seed in (0, 1):
+        sim = Simulation(sc, seed=seed)
+        assert sim.data.ncon == 0  # after the start state is set and mj_forward
+        start = sim.positions()
+        xpos = sim.data.geom_xpos[sim.index.robot_geom, :2]
+        np.testing.assert_array_equal(xpos, start)  # bodies at the origin: geom position = qpos exactly
     monkeypatch.setenv("SWARM_MJ_CACHE", str(tmp_path / "empty"))
     a = Simulation(sc).run()  # cache miss: compiled from the spec
     b = Simulation(sc).run()  # cache hit: loaded from the MJB file
@@ -112,7 +157,7 @@ def test_a_cache_entry_is_its_model_and_a_sidecar_that_vouches_for_it(small_cach
     meta = json.loads(mjb.with_suffix(".json").read_text())
     assert meta["sha256"] == hashlib.sha256(mjb.read_bytes()).hexdigest()
     assert meta["mujoco"] == mujoco.__version__ and meta["swarm_mj"] == __version__
-    assert compiled_model(sc).nbody == fresh.nbody == 3 + 1 + 1  # robots, wall, world
+    assert compiled_model(sc).nbody == fresh.nbody == 3 + 1 + 1 + 1  # robots, wall, swarm, world
 
 
 @pytest.mark.parametrize("damage", ["another model", "truncated", "flipped byte", "no sidecar",
@@ -151,6 +196,6 @@ def test_the_cache_can_be_turned_off(small_cache, monkeypatch):
     from swarm_mj.model import compiled_model
 
     monkeypatch.setenv("SWARM_MJ_CACHE", "off")
-    assert compiled_model(parse_scenario(WALLED, "w.yaml")).nbody == 5
+    assert compiled_model(parse_scenario(WALLED, "w.yaml")).nbody == 6  # robots, wall, swarm, world
     assert list(small_cache.iterdir()) == []
     assert not (Path.cwd() / "off").exists()

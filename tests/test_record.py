@@ -19,6 +19,7 @@ from rerun.chunk import RrdReader
 from swarm_mj import parse_scenario
 from swarm_mj.atomic import temporaries
 from swarm_mj.expectations import METRICS
+from swarm_mj.figure import region_boundaries
 from swarm_mj.record import (
     APPLICATION_ID,
     BOUNDARY_POINTS,
@@ -273,3 +274,106 @@ def test_blueprint_shows_world_and_metrics_paused_where_rerun_allows(rrd: Path) 
     assert timelines == [TIMELINE]  # the panel opens on simulated time
     # rerun-sdk 0.41-0.45 store "paused" in the blueprint; 0.46 has no such field.
     assert paused == TIME_PANEL_HAS_PLAY_STATE
+
+
+def _blueprint_views(path: Path) -> dict[str, dict[str, Any]]:
+    """Each view of the stored blueprint: its class, name, contents, y range and 2-D bounds."""
+    reader = RrdReader(path)
+    views: dict[str, dict[str, Any]] = {}
+    for chunk in reader.stream(store=reader.blueprints()[0]):
+        parts = chunk.entity_path.strip("/").split("/")
+        if parts[0] != "view":
+            continue
+        view = views.setdefault(parts[1], {})
+        batch = chunk.to_record_batch()
+        for column, key in [("ViewBlueprint:class_identifier", "class"),
+                            ("ViewBlueprint:display_name", "name"), ("ViewContents:query", "contents"),
+                            ("ScalarAxis:range", "y_range"), ("VisualBounds2D:range", "bounds"),
+                            ("PlotLegend:visible", "legend"), ("ViewBlueprint:space_origin", "origin")]:
+            if column in batch.schema.names:
+                value = batch.column(column).to_pylist()[0]
+                view[key] = value[0] if key not in ("contents",) and len(value) == 1 else value
+    return views
+
+
+def test_blueprint_plots_metrics_by_kind_on_ranges_that_hold_them(rrd: Path, result: RunResult) -> None:
+    from swarm_mj.record import FRACTION_VIEWS, Y_RANGE_AFTER
+
+    views = _blueprint_views(rrd)
+    plots = [v for v in views.values() if v.get("class") == "TimeSeries"]
+    assert len(plots) > 1
+    plotted = [m.removeprefix("metrics/") for v in plots for m in v["contents"]]
+    assert len(plotted) == len(set(plotted))  # each metric in one plot
+    assert set(plotted) == set(result.metrics) - {"merge_time"}  # a single instant, in the run's text
+    after = result.times >= Y_RANGE_AFTER
+    for view in plots:
+        lo, hi = view["y_range"]
+        assert lo < hi
+        for name in (m.removeprefix("metrics/") for m in view["contents"]):
+            values = result.metrics[name][after]
+            values = values[np.isfinite(values)]
+            if view["name"] in FRACTION_VIEWS and name != "mean_sq_radius":
+                assert lo <= 0.0 and hi >= 1.0, view["name"]
+            elif view["name"] not in FRACTION_VIEWS:
+                assert np.all((values >= lo) & (values <= hi)), (view["name"], name)
+        assert view["legend"] == (len(view["contents"]) > 1)  # a lone series is named by the title
+
+
+def test_blueprint_world_view_frames_the_whole_run(rrd: Path, result: RunResult) -> None:
+    (world,) = [v for v in _blueprint_views(rrd).values() if v.get("origin") == "world"]
+    assert world["class"] == "2D"
+    x0, x1 = world["bounds"]["x_range"]
+    y0, y1 = world["bounds"]["y_range"]
+    for points in (result.positions.reshape(-1, 2), result.ref_positions):
+        assert np.all((points[:, 0] > x0) & (points[:, 0] < x1) & (points[:, 1] > y0) & (points[:, 1] < y1))
+    wall = result.scenario.walls[0]
+    assert x1 >= wall.center[0] + wall.size[0] / 2  # the wall far ahead is in frame
+
+
+def test_follow_view_is_centred_on_the_reference_and_holds_the_region(rrd: Path, result: RunResult) -> None:
+    from swarm_mj.record import FOLLOW
+
+    (view,) = [v for v in _blueprint_views(rrd).values() if v.get("origin") == FOLLOW]
+    assert view["class"] == "2D" and view["contents"] == ["world/**"]  # the world, seen from p_r
+    times, translations = _column(rrd, FOLLOW, "Transform3D:translation")
+    np.testing.assert_allclose(times, result.times, atol=1e-9)
+    translations = np.asarray(translations).reshape(-1, 3)  # one per row
+    np.testing.assert_allclose(translations[:, :2], result.ref_positions, rtol=1e-6, atol=1e-5)
+    np.testing.assert_array_equal(translations[:, 2], 0.0)
+    (x0, x1), (y0, y1) = view["bounds"]["x_range"], view["bounds"]["y_range"]
+    outer, _, _ = region_boundaries(result.region, result.ref_positions)
+    rel = outer - result.ref_positions[:, None, :]  # (T, P, 2), relative to p_r
+    assert np.all((rel[..., 0] > x0) & (rel[..., 0] < x1) & (rel[..., 1] > y0) & (rel[..., 1] < y1))
+
+
+def test_reference_region_and_walls_stand_out_on_the_dark_viewer(rrd: Path) -> None:
+    """The viewer's background is near black: what the paper figure draws in black is light here."""
+    for entity, component in [(REFERENCE, "Points2D:colors"), (REGION, "LineStrips2D:colors"),
+                              (WALLS, "Boxes2D:colors")]:
+        (colours,) = _column(rrd, entity, component, static=True)[1]
+        for packed in colours:
+            r, g, b = (packed >> 24) & 255, (packed >> 16) & 255, (packed >> 8) & 255
+            assert 0.2126 * r + 0.7152 * g + 0.0722 * b > 128, entity  # relative luminance, 0-255
+
+
+def test_legend_goes_where_the_data_leaves_room() -> None:
+    from types import SimpleNamespace
+
+    from swarm_mj.record import legend_corner
+
+    t = np.linspace(0.0, 10.0, 201)
+    falling = SimpleNamespace(times=t, metrics={"e": 1.0 - t / 10.0})
+    rising = SimpleNamespace(times=t, metrics={"e": t / 10.0})
+    assert legend_corner([falling], ("e",), (0.0, 1.0), 2) == "RightTop"  # the preferred corner is free
+    assert legend_corner([rising], ("e",), (0.0, 1.0), 2) == "LeftTop"  # it rises into the top right
+    high = SimpleNamespace(times=t, metrics={"e": np.full_like(t, 0.95)})  # along the top
+    assert legend_corner([high], ("e",), (0.0, 1.0), 2) == "RightBottom"
+
+
+def test_the_size_estimate_that_guards_a_full_disk_is_near_the_real_size(result: RunResult, rrd: Path) -> None:
+    # _check_room refuses a write when the free space is below half the estimate, so the estimate
+    # must not exceed twice the real size (or a write that fits would be refused).
+    from swarm_mj.record import estimated_bytes
+
+    real = rrd.stat().st_size
+    assert 0.5 * real <= estimated_bytes(result) <= 2.0 * real
