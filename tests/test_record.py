@@ -370,7 +370,7 @@ def test_legend_goes_where_the_data_leaves_room() -> None:
     assert legend_corner([high], ("e",), (0.0, 1.0), 2) == "RightBottom"
 
 
-def test_the_size_estimate_that_guards_a_full_disk_is_near_the_real_size(result: RunResult, rrd: Path) -> None:
+def test_the_size_estimate_guarding_a_full_disk_is_near_the_real_size(result: RunResult, rrd: Path) -> None:
     # _check_room refuses a write when the free space is below half the estimate, so the estimate
     # must not exceed twice the real size (or a write that fits would be refused).
     from swarm_mj.record import estimated_bytes
