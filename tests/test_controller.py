@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 import numpy as np
+import pytest
 
 from swarm_mj import controller as ctl
 from swarm_mj import regions
@@ -131,22 +132,6 @@ def test_in_place_step_equals_the_pure_step_across_blocks_and_failures():
         np.testing.assert_allclose(out.weight_norm_sq, expected, rtol=1e-12)
 
 
-def test_weights_stay_bounded_under_bounded_inputs():
-    # With leakage k_F the weights converge to phi e_s (d + beta) / k_F: bounded by the inputs.
-    rng = np.random.default_rng(6)
-    params = PARAMS
-    state = ctl.initial_state(params, 10)
-    bound = 0.0
-    for _ in range(3000):
-        p = rng.uniform(-3, 3, (10, 2))
-        v = rng.uniform(-3, 3, (10, 2))
-        out, state = ctl.step(params, state, _obs(p, v), 0.01)
-        e_bound = np.max(np.linalg.norm(out.e_s, axis=1) * (out.degree + params.beta))
-        bound = max(bound, e_bound / params.k_F)
-    per_weight = np.abs(state.weights).max()
-    assert np.isfinite(per_weight) and per_weight <= bound
-
-
 def test_network_off_freezes_weights_and_drops_the_estimate():
     params = replace(PARAMS, network=False)
     obs = _obs([[7.0, 0.0]], [[2.0, -1.0]])
@@ -172,6 +157,10 @@ def test_separable_rbf_basis_equals_the_distance_form_of_eq_19():
         rtol=1e-9,
         atol=1e-300,
     )
+    # and both equal eq. (19) written out on the grid of centres
+    for m in mu[:5]:
+        np.testing.assert_allclose(ctl.rbf_features_grid(PARAMS, m[None, :])[0], _phi(PARAMS, m), rtol=1e-9,
+                                   atol=1e-300)
 
 
 def _velocity_apf(**kw):
@@ -222,9 +211,104 @@ def test_apf_taper_fades_the_push_to_zero_at_the_range_and_leaves_the_near_field
     f = ctl.range_taper(tapered, r, d)
     np.testing.assert_array_equal(f[:2], 1.0)  # inside (1 - 0.2) d: eq. (9) unchanged
     assert 0.0 < f[3] < f[2] < 1.0 and f[4] == 0.0  # smooth fade to zero at d, no jump
+    # smoothstep(x) = 3x^2 - 2x^3 of x = (d - r) / (0.2 d): x = 1/2 at 0.9 d, 1/200 at 0.999 d
+    assert f[2] == pytest.approx(0.5, rel=1e-12)
+    assert f[3] == pytest.approx(3 / 200**2 - 2 / 200**3, rel=1e-9)
     np.testing.assert_array_equal(ctl.range_taper(PARAMS, r, d), 1.0)  # apf_taper = 0: eq. (9)
     # a pair at 0.9 d: the push is eq. (12)'s, times the factor
     p = [[0.0, 0.0], [0.9 * d, 0.0]]
     plain, _ = _step(replace(PARAMS, network=False), _obs(p, np.zeros((2, 2))))
     faded, _ = _step(tapered, _obs(p, np.zeros((2, 2))))
     np.testing.assert_allclose(faded.u, plain.u * f[2], rtol=1e-12)
+
+
+# --- the law against eq. (15), (19)-(21) computed here, independently of the package's own output ---
+
+def _phi(params, mu):
+    """eq. (19) over the grid of centres (e_iv levels x e_iv levels x e_ivr levels x e_ivr levels)."""
+    nb, tr = params.rbf_neighbor_levels, params.rbf_tracking_levels
+    centres = np.array([(a, b, c, d) for a in nb for b in nb for c in tr for d in tr])
+    return np.exp(-np.sum((np.asarray(mu) - centres) ** 2, axis=1) / params.rbf_width**2)
+
+
+def test_u_is_eq_20_with_and_without_the_network_on_one_robot():
+    # one robot inside the region (grad G = 0), no neighbour (no APF, e_iv = 0): eq. (20) is
+    # u = -k_v beta (v - v_r) - Phi^T phi(mu), mu = (0, 0, v - v_r)
+    p, v, v_r = [[1.0, -0.5]], [[1.7, -2.2]], np.array([0.4, 0.3])
+    n = len(ctl.rbf_centres(PARAMS))
+    w = np.random.default_rng(3).normal(0.0, 2.0, size=(1, n, 2))
+    e_vr = np.asarray(v[0]) - v_r
+    f_hat = _phi(PARAMS, [0.0, 0.0, *e_vr]) @ w[0]
+    assert np.linalg.norm(f_hat) > 1.0  # the network's output is large enough to matter
+    on, _ = _step(PARAMS, _obs(p, v, v_r=v_r), ctl.ControllerState(w.copy()))
+    np.testing.assert_allclose(on.f_hat[0], f_hat, rtol=1e-12)
+    np.testing.assert_allclose(on.u[0], -PARAMS.k_v * PARAMS.beta * e_vr - f_hat, rtol=1e-12)
+    off, _ = _step(replace(PARAMS, network=False), _obs(p, v, v_r=v_r), ctl.ControllerState(w.copy()))
+    np.testing.assert_allclose(off.u[0], -PARAMS.k_v * PARAMS.beta * e_vr, rtol=1e-12)
+    np.testing.assert_allclose(on.u[0] - off.u[0], -f_hat, rtol=1e-10)
+
+
+def test_one_step_of_eq_21_by_hand_with_neighbours():
+    # three robots in a row 1 m apart (range 1.5 m): 0-1 and 1-2 are neighbours, 0-2 are not
+    params = replace(PARAMS, detection_range=1.5, gamma=2.0, k_F=0.7, beta=0.6, k_v=3.0)
+    p = [[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]]
+    v = [[1.0, 0.5], [0.0, -1.0], [2.0, 1.0]]
+    v_r = np.array([0.5, 0.0])
+    n = len(ctl.rbf_centres(params))
+    w0 = np.random.default_rng(8).normal(size=(3, n, 2))
+    out, new = ctl.step(params, ctl.ControllerState(w0.copy()), _obs(p, v, v_r=v_r), 0.02)
+    # robot 1: e_iv = (v1 - v0) + (v1 - v2) = (-1, -1.5) + (-2, -2) = (-3, -3.5); e_ivr = (-0.5, -1);
+    # d_1 = 2; e_s = e_iv + beta e_ivr = (-3.3, -4.1)
+    e_iv, e_ivr, d1 = np.array([-3.0, -3.5]), np.array([-0.5, -1.0]), 2
+    e_s = e_iv + 0.6 * e_ivr
+    np.testing.assert_allclose(out.e_s[1], [-3.3, -4.1], rtol=1e-12)
+    assert out.degree.tolist() == [1, 2, 1]
+    phi = _phi(params, [*e_iv, *e_ivr])
+    # eq. (21), one explicit Euler step of 0.02 s: Phi += dt gamma (phi e_s^T (d + beta) - k_F Phi)
+    expected = w0[1] + 0.02 * 2.0 * (np.outer(phi, e_s) * (d1 + 0.6) - 0.7 * w0[1])
+    np.testing.assert_allclose(new.weights[1], expected, rtol=1e-12, atol=1e-14)
+    # and eq. (20) for that robot: the APF pushes it from both sides equally (they cancel)
+    np.testing.assert_allclose(out.u[1], -3.0 * e_s - phi @ w0[1], rtol=1e-12, atol=1e-12)
+
+
+def test_the_leakage_of_eq_21_settles_at_its_closed_form():
+    # Inputs held fixed: dPhi/dt = gamma (phi e_s (d + beta) - k_F Phi) has the solution
+    # Phi(t) = Phi* + (Phi(0) - Phi*) exp(-gamma k_F t), Phi* = phi e_s^T (d + beta) / k_F, and its
+    # explicit Euler steps of dt are Phi_k = Phi* + (Phi_0 - Phi*) (1 - dt gamma k_F)^k exactly.
+    params = replace(PARAMS, gamma=1.5, k_F=0.8, beta=0.7)
+    p, v, v_r = [[0.5, 0.5]], [[1.2, -0.8]], np.zeros(2)
+    n = len(ctl.rbf_centres(params))
+    w0 = np.random.default_rng(4).normal(size=(1, n, 2))
+    e_s = 0.7 * np.array([1.2, -0.8])
+    star = np.outer(_phi(params, [0.0, 0.0, 1.2, -0.8]), e_s) * (0 + 0.7) / 0.8
+    state, dt = ctl.ControllerState(w0.copy()), 0.01
+    for k in range(1, 501):
+        _, state = ctl.step(params, state, _obs(p, v, v_r=v_r), dt)
+        if k in (1, 10, 100, 500):
+            discrete = star + (w0[0] - star) * (1.0 - dt * 1.5 * 0.8) ** k
+            np.testing.assert_allclose(state.weights[0], discrete, rtol=1e-9, atol=1e-12)
+            continuous = star + (w0[0] - star) * np.exp(-1.5 * 0.8 * k * dt)
+            # first-order method: error O(dt gamma k_F) relative to the transient
+            assert np.abs(state.weights[0] - continuous).max() <= 0.01 * np.abs(w0[0] - star).max()
+    # after 5 s (6 time constants) the weights are at Phi* to within 0.3% of the start's distance
+    assert np.abs(state.weights[0] - star).max() <= 3e-3 * np.abs(w0[0] - star).max()
+
+
+def test_weights_stay_below_a_bound_set_by_the_inputs_alone():
+    # Ten robots 4 m apart (no neighbours: d_i = 0, e_iv = 0), inside the region, v_r = 0: e_is =
+    # beta v_i, and with 0 < phi_k <= 1 eq. (21) keeps |Phi_kj| <= beta^2 max|v_j| / k_F. The velocities
+    # are all positive, so without the leakage the weights would grow without bound.
+    params = replace(PARAMS, detection_range=1.5)
+    rng = np.random.default_rng(6)
+    p = np.stack([np.arange(10) * 4.0 - 18.0, np.zeros(10)], axis=1)
+    region = regions.circle(30.0)
+    v_max = 3.0
+    state = ctl.initial_state(params, 10)
+    for _ in range(3000):  # 30 s, 15 leakage time constants 1 / (gamma k_F)
+        v = rng.uniform(0.5, v_max, (10, 2))
+        out, state = ctl.step(params, state, _obs(p, v, shape=region), 0.01)
+        assert out.degree.max() == 0
+    bound = params.beta**2 * v_max / params.k_F
+    assert np.isfinite(state.weights).all() and np.abs(state.weights).max() <= bound
+    # and the weights do approach it (the adaptive law is not idle)
+    assert np.abs(state.weights).max() >= 0.3 * bound

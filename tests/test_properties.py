@@ -105,14 +105,16 @@ def test_permuting_robots_permutes_the_control(seed, n, apf_mode, range_mode):
 @settings(max_examples=20, deadline=None)
 @given(seed=st.integers(0, 2**31 - 1), speed=st.floats(0.1, 5.0))
 def test_weights_stay_below_their_leakage_bound(seed, speed):
-    # dPhi/dt = gamma (phi e_s (d + beta) - k_F Phi) with |phi| <= 1: |Phi| <= max |e_s| (d + beta) / k_F
+    # dPhi/dt = gamma (phi e_s (d + beta) - k_F Phi) with 0 < phi_k <= 1 keeps each weight below
+    # max |e_s| (d + beta) / k_F. The bound is built from the inputs, not from the law's own e_s:
+    # every robot is inside the region (no shape offset) and v_r = 0, so per component
+    # |e_ivr| <= speed and |e_iv| <= 2 d_i speed, with d_i <= 7 neighbours of 8 robots.
     rng = np.random.default_rng(seed)
     params = ctl.ControllerParams()
     state = ctl.initial_state(params, 8)
-    bound = 0.0
     for _ in range(200):
         p, v = rng.uniform(-4, 4, (8, 2)), rng.uniform(-speed, speed, (8, 2))
-        obs = ctl.Observation(p, v, np.zeros(2), np.zeros(2), regions.circle(3.0), np.ones(8, bool))
-        out, state = ctl.step(params, state, obs, 0.01)
-        bound = max(bound, float(np.max(np.abs(out.e_s) * (out.degree + params.beta)[:, None])) / params.k_F)
+        obs = ctl.Observation(p, v, np.zeros(2), np.zeros(2), regions.circle(8.0), np.ones(8, bool))
+        _, state = ctl.step(params, state, obs, 0.01)
+    bound = (2 * 7 + params.beta) * speed * (7 + params.beta) / params.k_F
     assert np.all(np.isfinite(state.weights)) and np.abs(state.weights).max() <= bound + 1e-12
