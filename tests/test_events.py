@@ -179,6 +179,45 @@ def test_adaptive_range_targets_the_spacing_that_fills_the_region():
     assert 1.5 < np.median(thinned[interior[keep]]) / 1.5 < 2.0  # sqrt(3) = 1.73
 
 
+def _lens_area(r1, r2, d):
+    """Area of the intersection of two discs of radii r1, r2 whose centres are d apart (closed form)."""
+    if d >= r1 + r2:
+        return 0.0
+    if d <= abs(r1 - r2):
+        return math.pi * min(r1, r2) ** 2
+    a1 = r1 * r1 * math.acos((d * d + r1 * r1 - r2 * r2) / (2 * d * r1))
+    a2 = r2 * r2 * math.acos((d * d + r2 * r2 - r1 * r1) / (2 * d * r2))
+    return a1 + a2 - 0.5 * math.sqrt((-d + r1 + r2) * (d + r1 - r2) * (d - r1 + r2) * (d + r1 + r2))
+
+
+def test_adaptive_range_at_the_rim_uses_the_part_of_the_sensing_disc_inside_the_region():
+    # A robot on the rim senses a disc of radius h that the region cuts nearly in half. Its density
+    # estimate is n_i / A_i with A_i = |disc(p_i, h) & region| (the lens of two circles, here in closed
+    # form) and n_i the robots within h that lie in the region; the target is
+    # kappa sqrt(2 A_i / (sqrt(3) n_i)). "In the region" counts the boundary band of 5% of the radius.
+    kappa, h, radius = 1.2, 4.0, 10.0
+    params = replace(ctl.ControllerParams(), range_mode="adaptive", range_factor=kappa, sensing_horizon=h,
+                     range_min=0.1)
+    p = _hex(1.5, 10.0)
+    target = ctl.adaptive_ranges(params, p, [(np.ones(len(p), bool), regions.circle(radius), np.zeros(2))])
+    grown = radius * (1 + ctl.DENSITY_TOLERANCE)
+    r = np.linalg.norm(p, axis=1)
+    rim = np.flatnonzero(r > radius - 0.8)
+    assert len(rim) > 10
+    for i in rim:
+        d = np.linalg.norm(p - p[i], axis=1)
+        n_i = int(np.sum((d <= h) & (r <= grown)))
+        area = _lens_area(h, grown, float(r[i]))
+        assert 0.3 * math.pi * h * h < area < 0.7 * math.pi * h * h  # the disc is cut substantially
+        expected = kappa * math.sqrt(2 * area / (math.sqrt(3) * n_i))
+        # the area is estimated from 256 points of the disc: within 3%
+        assert target[i] == pytest.approx(expected, rel=0.03)
+    # a robot outside the region whose disc misses it entirely falls back to the horizon
+    far = ctl.adaptive_ranges(params, np.array([[30.0, 0.0], [31.0, 0.0]]),
+                              [(np.ones(2, bool), regions.circle(radius), np.zeros(2))])
+    np.testing.assert_array_equal(far, h)
+
+
 def test_boundary_image_pushes_a_robot_inward_only_near_the_boundary():
     params = ctl.ControllerParams()
     shape = regions.circle(5.0)
