@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+import re
 from pathlib import Path
 
 import pytest
@@ -29,12 +31,24 @@ def test_smoke_passes_its_expectations(dynamics, tmp_path):
     assert '"passed": true' in summary.read_text()
 
 
-def test_smoke_fails_when_its_expectation_cannot_hold(tmp_path):
-    text = (ROOT / "scenarios" / "smoke.yaml").read_text().replace(
-        "inside_fraction >= 0.95 at t=16", "inside_fraction >= 0.95 at t=0.5")
-    bad = tmp_path / "smoke_early.yaml"
+def test_smoke_fails_when_its_expectation_cannot_hold(tmp_path, capsys):
+    # at t = 0.5 s the robots are still spread over the 12 m start square: that check, and only
+    # that one, fails, and it is the one reported
+    early = "inside_fraction >= 0.95 at t=0.5"
+    text = (ROOT / "scenarios" / "smoke.yaml").read_text().replace("inside_fraction >= 0.95 at t=16", early)
+    assert early in text
+    bad, summary = tmp_path / "smoke_early.yaml", tmp_path / "s.json"
     bad.write_text(text)
-    assert main(["run", str(bad), "--quiet"]) == 1
+    assert main(["run", str(bad), "--quiet", "--summary", str(summary)]) == 1
+    doc = json.loads(summary.read_text())
+    assert doc["status"] == "completed" and not doc["passed"]
+    failed = [c for c in doc["checks"] if not c["passed"]]
+    assert [c["check"] for c in failed] == [early]
+    assert failed[0]["observed"] < 0.95 and failed[0]["observed_time"] == pytest.approx(0.5)
+    assert len(doc["checks"]) == 7  # every other check of the smoke scenario was evaluated and held
+    out = capsys.readouterr().out
+    assert re.search(r"FAIL\s+inside_fraction >= 0\.95 at t=0\.5\s+worst: 0\.\d+", out)
+    assert "FAILED" in out
 
 
 @pytest.mark.slow

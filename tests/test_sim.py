@@ -2,6 +2,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+import mujoco
 import numpy as np
 import pytest
 
@@ -53,11 +54,39 @@ def test_ideal_mujoco_run_equals_numpy_integration(small):
     assert np.max(np.abs(reference[-1] - reference[0])) > 0.5  # the robots did move
 
 
+def _contacts_disabled(sim: Simulation) -> bool:
+    return bool(sim.model.opt.disableflags & mujoco.mjtDisableBit.mjDSBL_CONTACT)
+
+
 def test_contact_and_ideal_agree_when_no_contact_can_occur(small):
-    contact = Simulation(small, dynamics="contact").run()
-    ideal = Simulation(small, dynamics="ideal").run()
+    # the agreement means something only if the ideal run really has contacts off (and the contact
+    # run on): test_ideal_mode_lets_overlapping_bodies_pass_through shows that they then differ
+    contact_sim, ideal_sim = Simulation(small, dynamics="contact"), Simulation(small, dynamics="ideal")
+    assert _contacts_disabled(ideal_sim) and not _contacts_disabled(contact_sim)
+    contact, ideal = contact_sim.run(), ideal_sim.run()
     assert contact.metrics["robot_robot_contacts"].max() == 0
     assert np.max(np.abs(contact.positions - ideal.positions)) < 1e-9
+
+
+def test_ideal_mode_lets_overlapping_bodies_pass_through(head_on_text):
+    # Two bodies of radius 0.3 m placed 0.3 m apart (overlapping by 0.3 m), at rest, inside the region,
+    # with no control and no plant forces: contacts push them apart, beyond 2 radii; with contacts
+    # disabled nothing acts on them and they stay exactly where they are.
+    sc = parse_scenario(head_on_text, "overlap.yaml")
+    gaps = {}
+    for dynamics in ("contact", "ideal"):
+        sim = Simulation(sc, dynamics=dynamics, duration=0.5)
+        assert _contacts_disabled(sim) == (dynamics == "ideal")
+        sim.data.qpos[sim.index.qpos] = [[-0.15, 0.0], [0.15, 0.0]]
+        sim.data.qvel[sim.index.dof] = 0.0
+        mujoco.mj_forward(sim.model, sim.data)
+        result = sim.run()
+        assert result.status == "completed"
+        gaps[dynamics] = np.linalg.norm(result.positions[:, 0] - result.positions[:, 1], axis=1)
+        contacts = result.metrics["robot_robot_contacts"]
+        assert (contacts.max() >= 1) if dynamics == "contact" else (contacts.max() == 0)
+    assert gaps["contact"][-1] > 2 * 0.3
+    np.testing.assert_allclose(gaps["ideal"], 0.3, atol=1e-12)
 
 
 def test_contact_dynamics_keep_robots_apart(head_on_text):

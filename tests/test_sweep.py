@@ -37,7 +37,9 @@ def test_failed_run_is_a_row_not_an_exception():
     job = jobs(TEXT, "t.yaml", {"robots.force_limit": ["0.001"], "plant.dynamics.params.c_xx": ["50.0"]},
                [0], ["ideal"])[0]
     row = run_job(job)
-    assert row["passed"] is False and row["status"] in ("diverged", "completed", "error")
+    # f_x = 50 v_x^2 against a 1 mN actuator: the speed runs away and the divergence guard stops the run
+    assert row["passed"] is False and row["status"] == "diverged"
+    assert row["error"].startswith("diverged at t=") and "f_i outgrew the control authority" in row["error"]
 
 
 def test_sweep_is_the_product_resumable_and_equal_across_workers(tmp_path):
