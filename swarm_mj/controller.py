@@ -645,8 +645,8 @@ def step(
     else:
         f_hat = np.zeros_like(v)
         new_weights = weights
-        flat = weights.reshape(len(weights), -1)
-        norm_sq = np.einsum("ij,ij->i", flat, flat)
+        # no reshape: with no active robot (N_a = 0) there is nothing to infer the -1 axis from
+        norm_sq = np.einsum("ijk,ijk->i", weights, weights)
 
     new_ranges_all = ranges_all.copy()
     if params.range_mode == "adaptive" and len(idx):
