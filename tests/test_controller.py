@@ -312,3 +312,295 @@ def test_weights_stay_below_a_bound_set_by_the_inputs_alone():
     assert np.isfinite(state.weights).all() and np.abs(state.weights).max() <= bound
     # and the weights do approach it (the adaptive law is not idle)
     assert np.abs(state.weights).max() >= 0.3 * bound
+
+
+# --- the adaptive detection range (§3.2, §4.2): per-robot ranges, directed sensing, c_i, images ---
+
+def _adaptive(**kw):
+    base = dict(range_mode="adaptive", network=False, boundary_images=False, apf_taper=0.0,
+                apf_accel_max=1e6, apf_scales_with_range=True, detection_range=1.5, apf_c=2.0, k_q=1.5,
+                k_v=4.0, beta=0.8, range_time_constant=0.5)
+    base.update(kw)
+    return replace(PARAMS, **base)
+
+
+def test_adaptive_step_senses_within_each_robots_own_range_with_c_growing_like_d_cubed():
+    # Robots 1.25 m apart in a row, each with its own range: robot 0 (d = 1 m) senses no one,
+    # robot 1 (d = 1.5 m) senses 0 and 2 (exactly 1.5 m away: within), robot 2 (d = 1.5 m) senses 1.
+    # eq. (9)-(12) per sensing robot i with c_i = c (d_i / d_0)^3: push 2 k_q c_i / r^3 away from j;
+    # eq. (13) over the robots i senses.
+    params = _adaptive()
+    p = np.array([[0.0, 0.0], [1.25, 0.0], [2.75, 0.0]])
+    v = np.array([[1.0, 0.0], [0.0, 1.0], [-1.0, 0.5]])
+    v_r = np.array([0.2, -0.1])
+    ranges = np.array([1.0, 1.5, 1.5])
+    n = len(ctl.rbf_centres(params))
+    state = ctl.ControllerState(np.zeros((3, n, 2)), ranges.copy())
+    obs = ctl.Observation(p, v, np.zeros(2), v_r, regions.circle(50.0), np.ones(3, bool))
+    out, new = ctl.step(params, state, obs, 0.01)
+    c = 2.0 * (ranges / 1.5) ** 3
+    push = lambda i, r: 2 * 1.5 * c[i] / r**3  # noqa: E731
+    apf = np.array([[0.0, 0.0],
+                    [push(1, 1.25) - push(1, 1.5), 0.0],  # away from 0 (+x) and from 2 (-x)
+                    [push(2, 1.5), 0.0]])
+    e_v = np.array([[0.0, 0.0], (v[1] - v[0]) + (v[1] - v[2]), v[2] - v[1]])
+    e_s = e_v + 0.8 * (v - v_r)
+    np.testing.assert_allclose(out.e_s, e_s, rtol=1e-12)
+    np.testing.assert_allclose(out.u, -4.0 * e_s + apf, rtol=1e-12, atol=1e-12)
+    assert out.degree.tolist() == [0, 2, 1]
+    assert sorted(zip(*(x.tolist() for x in out.pairs), strict=True)) == [(0, 1), (1, 2)]
+    np.testing.assert_array_equal(out.ranges, ranges)
+    # the ranges follow their targets through a first-order filter: d += (dt / tau) (target - d)
+    target = ctl.adaptive_ranges(params, p, [(np.ones(3, bool), obs.shape, np.zeros(2))])
+    np.testing.assert_allclose(new.ranges, ranges + 0.01 / 0.5 * (target - ranges), rtol=1e-12)
+    np.testing.assert_array_equal(state.ranges, ranges)  # the input state is not changed
+    # a filter step longer than the time constant lands on the target
+    _, jump = ctl.step(params, ctl.ControllerState(np.zeros((3, n, 2)), ranges.copy()), obs, 0.7)
+    np.testing.assert_allclose(jump.ranges, target, rtol=1e-12)
+
+
+def test_adaptive_step_with_taper_and_fixed_c():
+    # 0.9 d into a 20% taper: smoothstep(1/2) = 1/2 of eq. (12)'s push; without c scaling c_i = c
+    params = _adaptive(apf_taper=0.2, apf_scales_with_range=False)
+    p = np.array([[0.0, 0.0], [1.8, 0.0]])
+    n = len(ctl.rbf_centres(params))
+    state = ctl.ControllerState(np.zeros((2, n, 2)), np.array([2.0, 2.0]))
+    obs = ctl.Observation(p, np.zeros((2, 2)), np.zeros(2), np.zeros(2), regions.circle(50.0),
+                          np.ones(2, bool))
+    out, _ = ctl.step(params, state, obs, 0.01)
+    half = 0.5 * 2 * 1.5 * 2.0 / 1.8**3
+    np.testing.assert_allclose(out.u, [[-half, 0.0], [half, 0.0]], rtol=1e-12)
+
+
+def test_adaptive_step_with_no_active_robot_and_a_state_without_ranges():
+    params = _adaptive()
+    n = len(ctl.rbf_centres(params))
+    obs = ctl.Observation(np.array([[0.0, 0.0], [0.5, 0.0]]), np.ones((2, 2)), np.zeros(2), np.zeros(2),
+                          regions.circle(5.0), np.zeros(2, bool))
+    out, new = ctl.step(params, ctl.initial_state(params, 2), obs, 0.01)
+    np.testing.assert_array_equal(out.u, 0.0)
+    np.testing.assert_array_equal(new.ranges, 1.5)
+    # a state without ranges means detection_range for every robot, in both modes
+    np.testing.assert_array_equal(ctl.initial_state(params, 3).ranges, 1.5)
+    for mode in ("fixed", "adaptive"):
+        obs = ctl.Observation(np.array([[0.0, 0.0], [1.2, 0.0]]), np.zeros((2, 2)), np.zeros(2), np.zeros(2),
+                              regions.circle(50.0), np.ones(2, bool))
+        no_ranges = ctl.ControllerState(np.zeros((2, n, 2)))
+        out, new = ctl.step(replace(params, range_mode=mode), no_ranges, obs, 0.01)
+        np.testing.assert_array_equal(out.ranges, 1.5)
+        assert out.degree.tolist() == [1, 1]
+        if mode == "fixed":  # the fixed range does not move
+            np.testing.assert_array_equal(new.ranges, 1.5)
+
+
+def test_boundary_images_of_an_ellipse_and_of_a_hole():
+    # The image of robot i in a boundary is 2 gap away, gap its distance to that boundary along the
+    # ray from the centre (exact on the axes); eq. (9)-(12): push 2 k_q c_i / r^3 along the boundary's
+    # inward normal, sensed within d_i.
+    params = replace(PARAMS, k_q=1.5, apf_taper=0.0)
+    k = lambda c, r: 2 * 1.5 * c / r**3  # noqa: E731
+    ellipse = regions.ellipse(18.0, 5.0)
+    rel = np.array([[17.0, 0.0], [0.0, -4.6], [0.0, 0.0], [18.0, 0.0], [16.0, 0.0]])
+    c = np.array([1.0, 2.0, 1.0, 1.0, 1.0])
+    push = ctl.boundary_image_push(params, ellipse, rel, np.full(5, 2.5), c)
+    # 1 m from the end of the long axis: image 2 m away; 0.4 m from the short axis' end: 0.8 m
+    # away; at the centre, on the boundary and 2 m in (image 4 m away), no push
+    np.testing.assert_allclose(push, [[-k(1.0, 2.0), 0.0], [0.0, k(2.0, 0.8)], [0, 0], [0, 0], [0, 0]],
+                               rtol=1e-12, atol=1e-12)
+    hole = regions.Shape(a=10.0, b=10.0, a_in=4.0, b_in=2.0)
+    rel = np.array([[4.5, 0.0], [0.0, 2.4], [0.0, 2.75]])
+    push = ctl.boundary_image_push(params, hole, rel, np.full(3, 1.5), np.ones(3))
+    # out of the hole along x by 0.5 m (image 1 m away), along y by 0.4 m (0.8 m) and by 0.75 m (the
+    # image exactly 1.5 m away: within range)
+    np.testing.assert_allclose(push, [[k(1.0, 1.0), 0.0], [0.0, k(1.0, 0.8)], [0.0, k(1.0, 1.5)]], rtol=1e-12)
+    # with a 20% taper an image at 0.9 d pushes half as hard
+    tapered = replace(params, apf_taper=0.2)
+    push = ctl.boundary_image_push(tapered, regions.circle(5.0), np.array([[4.1, 0.0]]), np.array([2.0]),
+                                   np.ones(1))
+    np.testing.assert_allclose(push, [[-0.5 * k(1.0, 1.8), 0.0]], rtol=1e-12)
+
+
+def test_adaptive_step_adds_the_boundary_image_push():
+    params = _adaptive(boundary_images=True)
+    p, ref = np.array([[4.5 + 3.0, -2.0]]), np.array([3.0, -2.0])  # 0.5 m inside a 5 m circle
+    n = len(ctl.rbf_centres(params))
+    obs = ctl.Observation(p, np.zeros((1, 2)), ref, np.zeros(2), regions.circle(5.0), np.ones(1, bool))
+    out, _ = ctl.step(params, ctl.ControllerState(np.zeros((1, n, 2)), np.array([1.5])), obs, 0.01)
+    np.testing.assert_allclose(out.u, [[-2 * 1.5 * 2.0 / 1.0**3, 0.0]], rtol=1e-12)
+    # with apf_scales_with_range off, c_i = c for every robot
+    fixed_c = replace(params, apf_scales_with_range=False)
+    out, _ = ctl.step(fixed_c, ctl.ControllerState(np.zeros((1, n, 2)), np.array([1.2])), obs, 0.01)
+    np.testing.assert_allclose(out.u, [[-2 * 1.5 * 2.0 / 1.0**3, 0.0]], rtol=1e-12)
+
+
+def test_adaptive_range_targets_in_corner_cases():
+    params = replace(PARAMS, range_mode="adaptive", range_factor=1.0, sensing_horizon=4.0, range_min=0.1)
+    shape, ref = regions.circle(10.0), np.array([30.0, -20.0])
+
+    def targets(p):
+        return ctl.adaptive_ranges(params, np.asarray(p, dtype=float) + ref,
+                                   [(np.ones(len(p), bool), shape, ref)])
+
+    # alone in the middle: n = 1 in the whole disc, the target (1.9 h) is clipped to the horizon h
+    np.testing.assert_allclose(targets([[0.0, 0.0]]), [4.0])
+    # outside, its disc reaching into the region, no robot of the region in range: the horizon
+    np.testing.assert_allclose(targets([[13.0, 0.0]]), [4.0])
+    # outside, one robot of the region within h: n = 1 over the sliver of its disc in the region
+    from test_events import _lens_area
+
+    t = targets([[13.0, 0.0], [10.4, 0.0]])
+    area = _lens_area(4.0, 10.5, 13.0)  # the disc of radius h against the region grown by 5%
+    assert t[0] == pytest.approx(np.sqrt(2 * area / np.sqrt(3)), rel=0.05)
+    # the sliver 0.2 m deep (well under 1 m^2) still gives a target, not the horizon
+    t = targets([[14.3, 0.0], [10.4, 0.0]])
+    assert 0.1 < t[0] < 1.0
+    # a sliver so thin that the target falls below range_min is clipped up to it
+    tight = replace(params, range_min=1.0)
+    t = ctl.adaptive_ranges(tight, np.array([[14.3, 0.0], [10.4, 0.0]]) + ref,
+                            [(np.ones(2, bool), shape, ref)])
+    assert t[0] == 1.0
+
+
+def test_unit_disc_points_fill_the_disc_evenly():
+    # the density estimate needs |disc & region| / |disc| from these points: the fraction of points
+    # beyond a chord at distance s from the centre is the segment's area over pi
+    pts = ctl.unit_disc_points()
+    assert pts.shape == (256, 2) and np.all(np.hypot(pts[:, 0], pts[:, 1]) <= 1.0)
+    np.testing.assert_array_equal(pts, ctl.unit_disc_points())
+    for angle in np.linspace(0.0, np.pi, 7):
+        normal = np.array([np.cos(angle), np.sin(angle)])
+        for s in (-0.6, -0.2, 0.0, 0.3, 0.7):
+            segment = (np.arccos(s) - s * np.sqrt(1 - s * s)) / np.pi
+            assert np.mean(pts @ normal > s) == pytest.approx(segment, abs=0.015)
+    for rho in (0.3, 0.5, 0.8):  # and of points within radius rho: rho^2
+        assert np.mean(np.hypot(pts[:, 0], pts[:, 1]) <= rho) == pytest.approx(rho**2, abs=0.01)
+
+
+# --- groups, the reference point, obstacles and the smaller pieces of the law ---
+
+def test_each_group_follows_its_own_region_and_reference():
+    # Two groups far apart, each robot alone in range: a robot's law is its own group's eq. (14)-(15)
+    # with its own p_r, v_r and region; a robot outside its region is pulled toward its own p_r.
+    params = replace(PARAMS, network=False, detection_range=1.5)
+    refs = np.array([[0.0, 0.0], [40.0, 10.0]])
+    vels = np.array([[1.0, 0.0], [0.0, -2.0]])
+    shapes = (regions.circle(5.0), regions.circle(2.0))
+    p = np.array([[1.0, 1.0], [0.0, 9.0], [41.0, 10.0], [40.0, 14.0]])  # in, out, in, out
+    v = np.array([[0.5, 0.5], [0.0, 0.0], [0.3, -1.0], [1.0, 1.0]])
+    group = np.array([0, 0, 1, 1])
+    obs = ctl.Observation(p, v, refs, vels, shapes, np.ones(4, bool), group=group)
+    out, _ = ctl.step(params, ctl.initial_state(params, 4), obs, 0.01)
+    for i in range(4):
+        g = group[i]
+        alone = ctl.Observation(p[i:i + 1], v[i:i + 1], refs[g], vels[g], shapes[g], np.ones(1, bool))
+        own, _ = ctl.step(params, ctl.initial_state(params, 1), alone, 0.01)
+        np.testing.assert_allclose(out.u[i], own.u[0], rtol=1e-12)
+    # the inside robots: eq. (15) with their own v_r
+    np.testing.assert_allclose(out.e_s[[0, 2]], params.beta * (v[[0, 2]] - vels), rtol=1e-12)
+    # the outside robots are pulled toward their own reference point (robot 1 down, robot 3 down)
+    assert out.u[1, 1] < 0 and out.u[3, 1] < 0
+    toward = lambda i, g: np.dot(out.u[i] + params.k_v * params.beta * (v[i] - vels[g]), refs[g] - p[i])  # noqa: E731
+    assert toward(1, 0) > 0 and toward(3, 1) > 0
+
+
+def test_the_law_does_not_change_when_everything_moves_with_the_reference():
+    # eq. (5)-(15) see only p_i - p_r and p_i - p_j: shifting every robot and p_r by one offset
+    # changes nothing, inside or outside the region
+    rng = np.random.default_rng(12)
+    p, v = rng.uniform(-7, 7, (12, 2)), rng.uniform(-2, 2, (12, 2))
+    w = rng.normal(size=(12, len(ctl.rbf_centres(PARAMS)), 2))
+    offset = np.array([123.0, -45.0])
+    for params in (PARAMS, replace(PARAMS, range_mode="adaptive")):
+        results = []
+        for shift in (np.zeros(2), offset):
+            obs = ctl.Observation(p + shift, v, shift, np.array([0.5, 0.0]), regions.circle(4.0),
+                                  np.ones(12, bool))
+            results.append(ctl.step(params, ctl.ControllerState(w.copy(), np.full(12, 1.5)), obs, 0.01))
+        (a, sa), (b, sb) = results
+        assert np.abs(a.u).max() > 1.0
+        np.testing.assert_allclose(b.u, a.u, rtol=1e-9, atol=1e-9)
+        np.testing.assert_allclose(sb.ranges, sa.ranges, rtol=1e-9)
+
+
+def test_shape_term_in_unit_gradient_scaling_is_eq_7_bounded():
+    params = replace(PARAMS, objective_scale="unit_gradient", k_g=1.4, shape_mode="force",
+                     shape_accel_max=np.inf)
+    # circle r = 5 m, robot at 8 m: g = (64 - 25) / (2 * 5), grad g = (p - p_r) / r, grad G = g grad g
+    term = ctl.shape_term(params, regions.circle(5.0), np.array([[0.0, 8.0]]))
+    np.testing.assert_allclose(term, [[0.0, -1.4 * 3.9 * 8.0 / 5.0]], rtol=1e-12)
+
+
+def test_bounded_scales_long_rows_down_to_the_bound_and_leaves_short_ones():
+    x = np.array([[0.3, 0.4], [0.03, 0.04], [0.0, 0.0], [6.0, 8.0]])
+    np.testing.assert_allclose(ctl._bounded(x, 0.2), [[0.12, 0.16], [0.03, 0.04], [0.0, 0.0], [0.12, 0.16]])
+    np.testing.assert_array_equal(ctl._bounded(x, np.inf), x)
+
+
+def test_velocity_apf_offset_by_hand():
+    # v_ic = sat(T_c sat(a, a_max), v_max); for a robot outside (v_is != 0) the part of v_ic against
+    # v_is is dropped, then |v_is + v_ic| <= shape_speed_max
+    params = replace(PARAMS, apf_speed_gain=0.3, apf_accel_max=10.0, apf_speed_max=1.0, shape_speed_max=1.5)
+    apf = np.array([[5 / 3, 1.0], [5 / 3, 1.0], [0.5, 0.0], [100.0, 0.0]])
+    shape = np.array([[-0.5, 0.0], [0.0, 0.0], [0.5, 0.0], [0.0, 0.0]])
+    v_ic = ctl.apf_velocity_offset(params, apf, shape)
+    np.testing.assert_allclose(v_ic, [
+        [0.0, 0.3],    # (0.5, 0.3) less its part against v_is = (-0.5, 0): (0.5, 0)
+        [0.5, 0.3],    # inside: untouched
+        [0.15, 0.0],   # along v_is: kept
+        [1.0, 0.0],    # 100 m/s^2 -> 10 -> 3 m/s -> 1 m/s
+    ], rtol=1e-12, atol=1e-15)
+    # |v_is + v_ic| is held to shape_speed_max
+    v_ic = ctl.apf_velocity_offset(params, np.array([[0.0, 3.0]]), np.array([[1.2, 0.0]]))
+    np.testing.assert_allclose(np.linalg.norm(v_ic + [[1.2, 0.0]]), 1.5, rtol=1e-12)
+    np.testing.assert_allclose(ctl.apf_velocity_offset(params, apf, None)[0], [0.5, 0.3], rtol=1e-12)
+
+
+def test_apf_is_finite_for_coincident_robots_and_the_closest_distance_is_min_distance():
+    # eq. (9) is singular at r = 0: below min_distance the magnitude 2 k_q c / r^4 uses min_distance
+    params = replace(PARAMS, network=False, min_distance=0.05, k_q=2.0, apf_c=4.0)
+    p = np.array([[0.0, 0.0], [0.01, 0.0]])
+    out, _ = _step(params, _obs(p, np.zeros((2, 2))))
+    np.testing.assert_allclose(out.u[1], [2 * 2.0 * 4.0 * 0.01 / 0.05**4, 0.0], rtol=1e-12)
+    d = np.array([[0.0, 0.0], [0.0, 0.0]])
+    out, _ = _step(params, _obs(d, np.zeros((2, 2))))
+    assert np.all(np.isfinite(out.u))
+
+
+def test_obstacles_are_repelled_within_obstacle_range_only():
+    params = replace(PARAMS, network=False, obstacle_range=1.5, apf_accel_max=100.0, k_q=2.0, apf_c=4.0)
+    p = np.array([[0.0, 0.0], [1.5, 0.0], [0.0, -1.6], [9.0, 9.0]])
+    obs = ctl.Observation(p, np.zeros((4, 2)), np.zeros(2), np.zeros(2), regions.circle(20.0),
+                          np.array([True, False, False, True]), obstacle=np.array([False, True, True, False]))
+    out, _ = ctl.step(params, ctl.initial_state(params, 4), obs, 0.01)
+    # the body exactly 1.5 m away is repelled (eq. 12: 2 k_q c / r^3), the one 1.6 m away is not
+    np.testing.assert_allclose(out.u[0], [-2 * 2.0 * 4.0 / 1.5**3, 0.0], rtol=1e-12)
+    np.testing.assert_array_equal(out.u[1:3], 0.0)
+
+
+def test_rbf_basis_is_one_at_its_centres():
+    centres = ctl.rbf_centres(PARAMS)
+    assert centres.dtype == np.float64 and centres.shape == (3 * 3 * 7 * 7, 4)
+    phi = ctl.rbf_features(centres, PARAMS.rbf_width, centres[:5] + 0.01)
+    np.testing.assert_allclose(phi[np.arange(5), np.arange(5)], np.exp(-4 * 0.01**2 / PARAMS.rbf_width**2),
+                               rtol=1e-12)
+    np.testing.assert_allclose(ctl.rbf_features_grid(PARAMS, centres[:5])[np.arange(5), np.arange(5)], 1.0)
+
+
+def test_network_off_with_failed_robots_keeps_weights_and_reports_their_norms():
+    params = replace(PARAMS, network=False)
+    n = len(ctl.rbf_centres(params))
+    w0 = np.random.default_rng(2).normal(size=(3, n, 2))
+    obs = _obs([[0.0, 0.0], [3.0, 0.0], [0.0, 3.0]], np.ones((3, 2)), active=[True, False, True])
+    out, new = _step(params, obs, ctl.ControllerState(w0.copy()))
+    np.testing.assert_array_equal(new.weights, w0)
+    np.testing.assert_allclose(out.weight_norm_sq, [np.sum(w0[0] ** 2), 0.0, np.sum(w0[2] ** 2)], rtol=1e-12)
+
+
+def test_the_pure_step_leaves_its_input_state_alone_when_robots_have_failed():
+    rng = np.random.default_rng(3)
+    w0 = rng.normal(size=(4, len(ctl.rbf_centres(PARAMS)), 2))
+    state = ctl.ControllerState(w0.copy(), np.full(4, 1.5))
+    obs = _obs(rng.uniform(-3, 3, (4, 2)), rng.uniform(-2, 2, (4, 2)), active=[True, False, True, True])
+    _, new = ctl.step(PARAMS, state, obs, 0.01)
+    np.testing.assert_array_equal(state.weights, w0)
+    assert not np.array_equal(new.weights, w0)
