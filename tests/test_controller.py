@@ -214,7 +214,10 @@ def test_apf_taper_fades_the_push_to_zero_at_the_range_and_leaves_the_near_field
     # smoothstep(x) = 3x^2 - 2x^3 of x = (d - r) / (0.2 d): x = 1/2 at 0.9 d, 1/200 at 0.999 d
     assert f[2] == pytest.approx(0.5, rel=1e-12)
     assert f[3] == pytest.approx(3 / 200**2 - 2 / 200**3, rel=1e-9)
-    np.testing.assert_array_equal(ctl.range_taper(PARAMS, r, d), 1.0)  # apf_taper = 0: eq. (9)
+    untapered = ctl.range_taper(PARAMS, r, d)
+    assert untapered.shape == r.shape
+    np.testing.assert_array_equal(untapered, 1.0)  # apf_taper = 0: eq. (9)
+    np.testing.assert_array_equal(ctl.range_taper(tapered, np.array([1.2 * d, 3 * d]), d), 0.0)  # beyond d
     # a pair at 0.9 d: the push is eq. (12)'s, times the factor
     p = [[0.0, 0.0], [0.9 * d, 0.0]]
     plain, _ = _step(replace(PARAMS, network=False), _obs(p, np.zeros((2, 2))))
@@ -318,7 +321,7 @@ def test_weights_stay_below_a_bound_set_by_the_inputs_alone():
 
 def _adaptive(**kw):
     base = dict(range_mode="adaptive", network=False, boundary_images=False, apf_taper=0.0,
-                apf_accel_max=1e6, apf_scales_with_range=True, detection_range=1.5, apf_c=2.0, k_q=1.5,
+                apf_accel_max=1e6, apf_scales_with_range=True, detection_range=1.2, apf_c=2.0, k_q=1.5,
                 k_v=4.0, beta=0.8, range_time_constant=0.5)
     base.update(kw)
     return replace(PARAMS, **base)
@@ -338,7 +341,7 @@ def test_adaptive_step_senses_within_each_robots_own_range_with_c_growing_like_d
     state = ctl.ControllerState(np.zeros((3, n, 2)), ranges.copy())
     obs = ctl.Observation(p, v, np.zeros(2), v_r, regions.circle(50.0), np.ones(3, bool))
     out, new = ctl.step(params, state, obs, 0.01)
-    c = 2.0 * (ranges / 1.5) ** 3
+    c = 2.0 * (ranges / 1.2) ** 3  # detection_range 1.2 m
     push = lambda i, r: 2 * 1.5 * c[i] / r**3  # noqa: E731
     apf = np.array([[0.0, 0.0],
                     [push(1, 1.25) - push(1, 1.5), 0.0],  # away from 0 (+x) and from 2 (-x)
@@ -373,7 +376,7 @@ def test_adaptive_step_with_taper_and_fixed_c():
 
 
 def test_adaptive_step_with_no_active_robot_and_a_state_without_ranges():
-    params = _adaptive()
+    params = _adaptive(detection_range=1.5)
     n = len(ctl.rbf_centres(params))
     obs = ctl.Observation(np.array([[0.0, 0.0], [0.5, 0.0]]), np.ones((2, 2)), np.zeros(2), np.zeros(2),
                           regions.circle(5.0), np.zeros(2, bool))
@@ -421,16 +424,29 @@ def test_boundary_images_of_an_ellipse_and_of_a_hole():
 
 
 def test_adaptive_step_adds_the_boundary_image_push():
+    # robot 0 is 0.5 m inside a 5 m circle (its image 1 m away) and 1.2 m from robot 1; both push it
     params = _adaptive(boundary_images=True)
-    p, ref = np.array([[4.5 + 3.0, -2.0]]), np.array([3.0, -2.0])  # 0.5 m inside a 5 m circle
+    ref = np.array([3.0, -2.0])
+    p = np.array([[4.5, 0.0], [4.5, 1.2]]) + ref
     n = len(ctl.rbf_centres(params))
-    obs = ctl.Observation(p, np.zeros((1, 2)), ref, np.zeros(2), regions.circle(5.0), np.ones(1, bool))
-    out, _ = ctl.step(params, ctl.ControllerState(np.zeros((1, n, 2)), np.array([1.5])), obs, 0.01)
-    np.testing.assert_allclose(out.u, [[-2 * 1.5 * 2.0 / 1.0**3, 0.0]], rtol=1e-12)
-    # with apf_scales_with_range off, c_i = c for every robot
+    obs = ctl.Observation(p, np.zeros((2, 2)), ref, np.zeros(2), regions.circle(5.0), np.ones(2, bool))
+    c0 = 2.0 * (1.5 / 1.2) ** 3  # c_i = c (d_i / detection_range)^3
+    out, _ = ctl.step(params, ctl.ControllerState(np.zeros((2, n, 2)), np.array([1.5, 1.0])), obs, 0.01)
+    k = lambda c, r: 2 * 1.5 * c / r**3  # noqa: E731
+    np.testing.assert_allclose(out.u[0], [-k(c0, 1.0), -k(c0, 1.2)], rtol=1e-12)
+    # with apf_scales_with_range off, c_i = c for every robot, images included
     fixed_c = replace(params, apf_scales_with_range=False)
-    out, _ = ctl.step(fixed_c, ctl.ControllerState(np.zeros((1, n, 2)), np.array([1.2])), obs, 0.01)
-    np.testing.assert_allclose(out.u, [[-2 * 1.5 * 2.0 / 1.0**3, 0.0]], rtol=1e-12)
+    out, _ = ctl.step(fixed_c, ctl.ControllerState(np.zeros((2, n, 2)), np.array([1.5, 1.0])), obs, 0.01)
+    np.testing.assert_allclose(out.u[0], [-k(2.0, 1.0), -k(2.0, 1.2)], rtol=1e-12)
+    # the total push is bounded by apf_accel_max in this mode
+    bounded = replace(params, apf_accel_max=3.0)
+    out, _ = ctl.step(bounded, ctl.ControllerState(np.zeros((2, n, 2)), np.array([1.5, 1.0])), obs, 0.01)
+    np.testing.assert_allclose(np.linalg.norm(out.u[0]), 3.0, rtol=1e-12)
+    # coincident robots: the distance is floored at min_distance, and the push stays finite
+    close = ctl.Observation(np.array([[0.0, 0.0], [0.01, 0.0]]), np.zeros((2, 2)), np.zeros(2), np.zeros(2),
+                            regions.circle(50.0), np.ones(2, bool))
+    out, _ = ctl.step(params, ctl.ControllerState(np.zeros((2, n, 2)), np.array([1.2, 1.2])), close, 0.01)
+    np.testing.assert_allclose(out.u[1], [k(2.0, 0.05) * 0.01 / 0.05, 0.0], rtol=1e-12)
 
 
 def test_adaptive_range_targets_in_corner_cases():
@@ -568,13 +584,27 @@ def test_apf_is_finite_for_coincident_robots_and_the_closest_distance_is_min_dis
 
 def test_obstacles_are_repelled_within_obstacle_range_only():
     params = replace(PARAMS, network=False, obstacle_range=1.5, apf_accel_max=100.0, k_q=2.0, apf_c=4.0)
-    p = np.array([[0.0, 0.0], [1.5, 0.0], [0.0, -1.6], [9.0, 9.0]])
-    obs = ctl.Observation(p, np.zeros((4, 2)), np.zeros(2), np.zeros(2), regions.circle(20.0),
+    p = np.array([[0.0, 0.0], [1.5, 0.0], [0.0, -1.6], [9.0, 9.0]]) + [7.0, 3.0]
+    obs = ctl.Observation(p, np.zeros((4, 2)), np.array([7.0, 3.0]), np.zeros(2), regions.circle(20.0),
                           np.array([True, False, False, True]), obstacle=np.array([False, True, True, False]))
-    out, _ = ctl.step(params, ctl.initial_state(params, 4), obs, 0.01)
-    # the body exactly 1.5 m away is repelled (eq. 12: 2 k_q c / r^3), the one 1.6 m away is not
-    np.testing.assert_allclose(out.u[0], [-2 * 2.0 * 4.0 / 1.5**3, 0.0], rtol=1e-12)
-    np.testing.assert_array_equal(out.u[1:3], 0.0)
+    # the body exactly 1.5 m away is repelled (eq. 12: 2 k_q c / r^3), the one 1.6 m away is not;
+    # the taper of the robots' APF does not apply to obstacles
+    for taper in (0.0, 0.2):
+        out, _ = ctl.step(replace(params, apf_taper=taper), ctl.initial_state(params, 4), obs, 0.01)
+        np.testing.assert_allclose(out.u[0], [-2 * 2.0 * 4.0 / 1.5**3, 0.0], rtol=1e-12)
+        np.testing.assert_array_equal(out.u[1:3], 0.0)
+
+
+def test_velocity_apf_with_the_shape_term_as_a_force():
+    # shape_mode force: the shape term is an acceleration in u, not an offset, so v_ic keeps its
+    # outward part. Robot 0 is 0.3 m outside a 5 m circle, 0.8 m from robot 1 inside; at rest:
+    # v_ic = +-sat(0.3 sat(2 k_q c / 0.8^3, 10), 1) = +-1 m/s, e_0v = -2, e_0vr = -1 (x components)
+    params = replace(PARAMS, apf_mode="velocity", shape_mode="force", network=False, k_v=3.0, beta=0.8,
+                     k_q=2.0, apf_c=4.0, apf_speed_gain=0.3, apf_accel_max=10.0, apf_speed_max=1.0,
+                     detection_range=1.5, shape_accel_max=4.0, objective_scale="paper", k_g=1.4)
+    out, _ = _step(params, _obs([[5.3, 0.0], [4.5, 0.0]], np.zeros((2, 2))))
+    e_s = -2.0 + 0.8 * -1.0
+    np.testing.assert_allclose(out.u[0], [-3.0 * e_s - 4.0, 0.0], rtol=1e-12)  # k_g grad G capped at 4
 
 
 def test_rbf_basis_is_one_at_its_centres():
