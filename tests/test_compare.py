@@ -2,10 +2,12 @@ from __future__ import annotations
 
 import json
 
+import mujoco
 import numpy as np
 from rerun.chunk import RrdReader
 
 from swarm_mj import parse_scenario
+from swarm_mj import sim as sim_module
 from swarm_mj.compare import compare, divergence, write_outputs
 
 FAR_APART = """
@@ -18,8 +20,20 @@ expect: ["inside_fraction >= 0.95 at t=1"]
 """
 
 
-def test_no_possible_contact_gives_identical_runs(tmp_path):
+def test_no_possible_contact_gives_identical_runs(tmp_path, monkeypatch):
+    # identical runs prove something only if the ideal ones really have contacts off: record the
+    # contact flag of every model the comparison builds
+    flags: list[tuple[str, bool]] = []
+
+    class Recorded(sim_module.Simulation):
+        def __init__(self, *args, **kwargs):
+            super().__init__(*args, **kwargs)
+            off = bool(self.model.opt.disableflags & mujoco.mjtDisableBit.mjDSBL_CONTACT)
+            flags.append((self.scenario.simulation.dynamics, off))
+
+    monkeypatch.setattr(sim_module, "Simulation", Recorded)
     cmp = compare(parse_scenario(FAR_APART, "far.yaml"), [0, 1])
+    assert sorted(flags) == [("contact", False)] * 2 + [("ideal", True)] * 2
     assert cmp.divergence_max == [0.0, 0.0]
     t, mean_gap, max_gap = divergence(cmp.first["contact"], cmp.first["ideal"])
     assert len(t) == 101 and np.all(max_gap <= 1e-9)
