@@ -104,13 +104,14 @@ def _measure(scenario: Scenario, warmup: float) -> tuple[dict[str, float], Any]:
     sim.step_probe = probe
     result = sim.run()
     end = time.process_time()
-    if result.status != "completed":
-        raise RuntimeError(f"bench run with {scenario.robots.count} robots stopped: {result.message}")
     if probe.first_cpu is None or probe.steps == 0:
-        raise RuntimeError("the timed window is empty: --seconds must be at least one physics step")
+        why = result.message if result.status != "completed" else "--seconds is shorter than a step"
+        raise RuntimeError(f"bench run with {scenario.robots.count} robots: nothing timed ({why})")
     loop = (end - probe.first_cpu - probe.overhead_s) / probe.steps
+    # A run that diverged inside the timed window is timed up to there, and says so.
     return {"floor_s": probe.floor_s / probe.steps, "loop_s": loop, "steps": probe.steps,
-            "contacts_per_step": probe.contacts / probe.steps}, result
+            "contacts_per_step": probe.contacts / probe.steps, "status": result.status,
+            "message": result.message}, result
 
 
 def bench_size(n: int, seconds: float, repeats: int, warmup: float) -> dict[str, Any]:
@@ -148,6 +149,8 @@ def bench_size(n: int, seconds: float, repeats: int, warmup: float) -> dict[str,
     return {
         "robots": n,
         "steps": rows[0]["steps"],
+        "status": [r["status"] for r in rows],
+        "messages": [r["message"] for r in rows if r["message"]],
         "build_s": build_s,
         "floor_s": median("floor_s"),
         "loop_s": loop,
@@ -223,8 +226,11 @@ def format_bench(doc: dict[str, Any]) -> str:
                       f"{r['real_time_factor']:.2f}", f"{r['record_over_loop']:.1%}",
                       f"{r['contacts_per_step']:.1f}", parts])
     widths = [max(len(x[k]) for x in [header, *lines]) for k in range(len(header))]
-    return "\n".join("  ".join(c.ljust(w) for c, w in zip(row, widths, strict=True)).rstrip()
-                     for row in [header, *lines])
+    table = "\n".join("  ".join(c.ljust(w) for c, w in zip(row, widths, strict=True)).rstrip()
+                      for row in [header, *lines])
+    notes = [f"  {r['robots']} robots, a repeat timed up to where it stopped: {m}"
+             for r in doc["sizes"] for m in r.get("messages", [])]
+    return "\n".join([table, *notes])
 
 
 def write_bench(doc: dict[str, Any], path: str | Path) -> Path:
