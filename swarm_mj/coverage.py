@@ -1,0 +1,168 @@
+"""How well robots fill a region, from their positions alone.
+
+Pure numpy; imports neither mujoco nor rerun. Every function takes robot positions relative to the
+region's reference point (``rel``, (N, 2), m) and a :class:`swarm_mj.regions.Shape`, and describes
+one formation: call it once per formation (a group, or groups merged into one region).
+
+Reference values for N = 100 in a circle of radius 10 m (hexagonal spacing 1.90 m), from the fills
+built independently in ``tests/test_coverage.py``:
+
+=============================  ========  =========  =============  ==============  ================
+fill                           mean rho2  rim share  empty circle   empty area      kNN density /
+                                                      / spacing      share           nominal
+=============================  ========  =========  =============  ==============  ================
+hexagonal lattice (clipped)    0.50      0.16       1.15           0               about 1.65
+sunflower                      0.50      0.19       1.4            0               about 1.5
+uniform random                 0.50      0.19       about 2.5      about 0.03
+ring on the rim (rho = 0.97)   0.94      1.00       about 10       about 0.5
+band abs(y) <= 5.1 m           0.52-0.57 0.3-0.4    about 5        about 0.3
+=============================  ========  =========  =============  ==============  ================
+
+The bounds the paper's scenarios check (inside the region >= 0.95, mean rho^2 in [0.42, 0.58],
+rim share <= 0.30, empty circle <= 1.8 spacings, empty area <= 0.05) pass the lattice and the
+sunflower and fail the ring and the band. A radial statistic alone cannot tell a band from a disc
+(the band's mean rho^2 is in the even range): the empty circle and the empty area can.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from swarm_mj import regions
+from swarm_mj.neighbors import nearest_distance
+
+FloatArray = NDArray[np.float64]
+
+RIM = 0.9  # normalised radius beyond which a robot counts as on the rim (share 0.19 when even)
+GRID_PER_SPACING = 5  # grid points per hexagonal spacing for the empty circle and the empty area
+DENSITY_K = 6  # neighbours of the k-nearest-neighbour density (a hexagonal lattice's first shell)
+
+
+def spacing(shape: regions.Shape, count: int) -> float:
+    """The hexagonal spacing sqrt(2A / (sqrt(3) N)) that fills the region with ``count`` robots, m."""
+    return regions.expected_spacing(shape.area, count)
+
+
+def mean_sq_radius(shape: regions.Shape, rel: FloatArray) -> float:
+    """Mean of rho^2 over the robots, rho their normalised radius in the region's own axes.
+
+    An even fill of an ellipse (or disc) gives 0.5 (rho^2 is uniform on [0, 1]); robots crowding the
+    rim push it towards 1, robots bunched at the centre towards 0. NaN with no robot.
+    """
+    if len(rel) == 0:
+        return float("nan")
+    rho = regions.normalized_level(shape, rel)[0]
+    return float(np.mean(rho**2))
+
+
+def rim_share(shape: regions.Shape, rel: FloatArray, rim: float = RIM) -> float:
+    """Share of the robots with rho > ``rim`` (0.9): 1 - 0.81 = 0.19 for an even fill, 0.16 for a
+    clipped hexagonal lattice (its outermost row keeps half a spacing from the boundary), 1 for a
+    swarm lining the rim. NaN with no robot."""
+    if len(rel) == 0:
+        return float("nan")
+    rho = regions.normalized_level(shape, rel)[0]
+    return float(np.mean(rho > rim))
+
+
+def _boundary_points(shape: regions.Shape, step: float) -> FloatArray:
+    """Points along the region's boundaries, at most ``step`` apart, relative to p_r, (K, 2)."""
+    loops = [(shape.a, shape.b)]
+    if shape.has_hole:
+        loops.append((shape.a_in, shape.b_in))
+    pts = []
+    c, s = np.cos(shape.angle), np.sin(shape.angle)
+    for a, b in loops:
+        # Ramanujan's perimeter is within 0.5% for the paper's 18 x 5 ellipse; the pitch is then
+        # about step / 2 everywhere on the loop, since |d/dt (a cos t, b sin t)| <= max(a, b)
+        n = max(16, int(np.ceil(2.0 * np.pi * max(a, b) / (0.5 * step))))
+        t = np.linspace(0.0, 2.0 * np.pi, n, endpoint=False)
+        x, y = a * np.cos(t), b * np.sin(t)
+        pts.append(np.stack([c * x - s * y, s * x + c * y], axis=1))
+    return np.concatenate(pts)
+
+
+def _grid(shape: regions.Shape, count: int) -> tuple[FloatArray, float, float]:
+    """Grid points in the region at pitch spacing / GRID_PER_SPACING, the pitch and the spacing."""
+    a = spacing(shape, count)
+    step = a / GRID_PER_SPACING
+    return regions.grid_points(shape, step), step, a
+
+
+def largest_empty_circle(shape: regions.Shape, rel: FloatArray) -> float:
+    """Diameter of the largest circle contained in the region that holds no robot, over the spacing.
+
+    The circle's centre runs over a grid of pitch spacing/5 in the region; its radius is the smaller
+    of the distance to the nearest robot and the distance to the boundary (to points along it at
+    most half a pitch apart), so the circle stays in the region. The result can fall short of the
+    true maximum by about one pitch over the spacing (0.2 x sqrt(2)/2).
+
+    A hexagonal lattice at spacing a leaves holes of circumradius a/sqrt(3): 1.15. A sunflower fill
+    reads about 1.4, a uniform random fill about 2.5, a swarm lining the rim nearly the region's
+    diameter. With no robot, the region's inscribed diameter over the spacing of one robot.
+    """
+    pts, step, a = _grid(shape, len(rel))
+    if len(pts) == 0:
+        return float("nan")
+    edge = nearest_distance(pts, _boundary_points(shape, step), cell=10.0 * step)
+    if len(rel):
+        edge = np.minimum(edge, nearest_distance(pts, rel, cell=10.0 * step))
+    return float(2.0 * np.max(edge) / a)
+
+
+def empty_area(shape: regions.Shape, rel: FloatArray) -> float:
+    """Share of the region's area farther than one spacing from every robot.
+
+    Measured on the grid of :func:`largest_empty_circle`. 0 for a lattice or a sunflower fill
+    (every point is within a/sqrt(3) of a robot), about exp(-2 pi / sqrt(3)) = 0.027 for a uniform
+    random (Poisson) fill, about 0.3 for robots lining the rim of a 100-robot disc. 1 with no robot.
+    """
+    pts, step, a = _grid(shape, len(rel))
+    if len(pts) == 0:
+        return float("nan")
+    if len(rel) == 0:
+        return 1.0
+    return float(np.mean(nearest_distance(pts, rel, cell=10.0 * step) > a))
+
+
+def knn_density(p: FloatArray, k: int = DENSITY_K) -> FloatArray:
+    """Local density of each robot, k / (pi r_k^2), r_k the distance to its k-th nearest other robot,
+    robots per m^2, (N,); NaN for every robot when there are k or fewer.
+
+    On a hexagonal lattice at spacing a (the six nearest at a) this is 6 / (pi a^2), 1.65 times the
+    lattice's nominal density 2 / (sqrt(3) a^2); robots at a formation's edge read lower. Compare
+    like with like (two groups in one formation, two filled circles), never against N / A.
+    """
+    n = len(p)
+    if n <= k:
+        return np.full(n, np.nan)
+    r_k = np.empty(n)
+    chunk = max(1, 2_000_000 // n)  # rows of distances per block: about 16 MB at a time
+    sq = np.einsum("ij,ij->i", p, p)
+    for s in range(0, n, chunk):
+        e = min(n, s + chunk)
+        d2 = sq[s:e, None] - 2.0 * p[s:e] @ p.T + sq[None, :]
+        d2[np.arange(e - s), np.arange(s, e)] = np.inf  # not its own neighbour
+        r_k[s:e] = np.sqrt(np.maximum(np.partition(d2, k - 1, axis=1)[:, k - 1], 0.0))
+    return k / (np.pi * np.maximum(r_k, 1e-12) ** 2)
+
+
+def median_density(p: FloatArray, k: int = DENSITY_K) -> float:
+    """Median over robots of :func:`knn_density`, robots per m^2; NaN with k or fewer robots."""
+    if len(p) <= k:
+        return float("nan")
+    return float(np.median(knn_density(p, k)))
+
+
+def density_ratio(p: FloatArray, members: NDArray[np.bool_], k: int = DENSITY_K) -> float:
+    """Median local density of the robots in ``members`` over that of the others, one formation.
+
+    Each robot's k nearest are taken among all of ``p`` (the whole formation), so two groups spread
+    evenly through one region read 1; a group packed at twice the other's density reads 2. NaN when
+    either side is empty or the formation has k or fewer robots.
+    """
+    if len(p) <= k or not members.any() or members.all():
+        return float("nan")
+    rho = knn_density(p, k)
+    return float(np.median(rho[members]) / np.median(rho[~members]))
