@@ -33,11 +33,25 @@ events:
   - merge: {groups: [A, B], trigger: touch, radius: 0.0, velocity: [5.0, 0.0], blend: 10.0}
 simulation: {timestep: 0.002, control_period: 0.01, duration: 33.0}
 figure_times: [0.0, 10.0, 21.7, 32.0]  # the paper's Figure 3 (a)-(d)
+# Before the merge each group fills its own circle; at the end the merged circle is filled, B's
+# robots as dense as A's, and the merged swarm as dense as the groups were (bounds: README "Coverage")
 expect:
   - inside_fraction >= 0.95 at t=20
-  - merge_time >= 20.7 at end
-  - merge_time <= 22.7 at end
-  - inside_fraction >= 0.95 at t=31.8          # 10 s after the merge starts (21.74 s)
-  - density_change >= -0.1 after t=31.8
-  - density_change <= 0.1 after t=31.8
-  - robot_robot_contacts == 0 after t=31.8     # the blend ends at 31.74 s
+  - mean_sq_radius >= 0.42 at t=20
+  - mean_sq_radius <= 0.58 at t=20
+  - rim_share <= 0.30 at t=20
+  - empty_circle <= 1.8 at t=20
+  - empty_area <= 0.05 at t=20
+  - inside_fraction >= 0.95 at end
+  - mean_sq_radius >= 0.42 at end
+  - mean_sq_radius <= 0.58 at end
+  - rim_share <= 0.30 at end
+  - empty_circle <= 1.8 at end
+  - empty_area <= 0.05 at end
+  - density_ratio >= 0.8 at end                # B's median local density over A's
+  - density_ratio <= 1.2 at end
+  - merge_density_change >= -0.15 at end
+  - merge_density_change <= 0.15 at end
+  - merge_sensed_time >= 20.7 at end           # the groups meet at the paper's 21.7 s
+  - merge_sensed_time <= 22.7 at end
+  - robot_robot_contacts == 0 after t=21.7

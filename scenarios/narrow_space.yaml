@@ -36,10 +36,26 @@ simulation:
   control_period: 0.01  # s
   duration: 31.0        # s
 figure_times: [0.0, 10.0, 20.0, 30.0]  # the paper's Figure 1 (a)-(d)
+# The paper's Figure 1 (b)-(d): a filled circle, ellipse and circle (bounds: README "Coverage")
 expect:
   - inside_fraction >= 0.95 at t=10
+  - mean_sq_radius >= 0.42 at t=10
+  - mean_sq_radius <= 0.58 at t=10
+  - rim_share <= 0.30 at t=10
+  - empty_circle <= 1.8 at t=10
+  - empty_area <= 0.05 at t=10
   - inside_fraction >= 0.95 at t=20
+  - mean_sq_radius >= 0.42 at t=20
+  - mean_sq_radius <= 0.58 at t=20
+  - rim_share <= 0.30 at t=20
+  - empty_circle <= 1.8 at t=20
+  - empty_area <= 0.05 at t=20
   - inside_fraction >= 0.95 at t=30
+  - mean_sq_radius >= 0.42 at t=30
+  - mean_sq_radius <= 0.58 at t=30
+  - rim_share <= 0.30 at t=30
+  - empty_circle <= 1.8 at t=30
+  - empty_area <= 0.05 at t=30
   - robot_wall_contacts == 0 always
   - wall_penetrations == 0 always
   - robot_robot_contacts == 0 after t=5

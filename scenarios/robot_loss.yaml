@@ -40,10 +40,12 @@ simulation:
   control_period: 0.01  # s
   duration: 31.0        # s
 figure_times: [0.0, 10.0, 20.0, 30.0]  # the paper's Figure 2 (a)-(d)
+# The survivors reconstruct a filled circle (Figure 2(d)); bounds: README "Coverage"
 expect:
-  - live_robots == 33 at t=30
   - inside_fraction >= 0.95 at t=30
-  - mean_sq_radius >= 0.40 at t=30
-  - mean_sq_radius <= 0.60 at t=30
-  - largest_gap <= 1.5 at t=30
+  - mean_sq_radius >= 0.42 at t=30
+  - mean_sq_radius <= 0.58 at t=30
+  - rim_share <= 0.30 at t=30
+  - empty_circle <= 1.8 at t=30
+  - empty_area <= 0.05 at t=30
   - inside_fraction >= 1.0 at end   # no survivor trapped outside (inert bodies in the way)

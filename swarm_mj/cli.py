@@ -209,8 +209,8 @@ def _run_seeds(args: argparse.Namespace, scenario: Scenario) -> int:
     for seed in args.seeds:
         result = run_scenario(scenario, dynamics=args.dynamics, seed=seed, duration=args.duration)
         summaries.append(_summary(result, args))
-        cells = ["-" if c.observed is None else f"{c.observed:.3g}{'' if c.passed else '!'}"
-                 for c in result.checks]
+        cells = ["-" if c.observed is None else "n/a" if not c.applicable
+                 else f"{c.observed:.3g}{'' if c.passed else '!'}" for c in result.checks]
         rows.append([str(seed), result.status, *cells, "PASS" if result.passed else "FAIL"])
         if not args.quiet:
             sys.stderr.write(f"seed {seed}: {rows[-1][-1]} ({result.wall_time:.1f} s)\n")
@@ -244,11 +244,13 @@ def _run_one(args: argparse.Namespace, scenario: Scenario) -> int:
         print(f"  {result.message}")
     width = max((len(c.expectation.text) for c in result.checks), default=10)
     for c in result.checks:
-        if c.observed is None:
+        if not c.applicable:
+            observed = f"n/a (cannot fail in the {sc.simulation.dynamics} dynamics)"
+        elif c.observed is None:
             observed = "n/a (the run ended before)"
         else:
             observed = f"{c.observed:.4g} at t={c.observed_time:.2f} s"
-        print(f"  {'PASS' if c.passed else 'FAIL'}  {c.expectation.text:<{width}}  worst: {observed}")
+        print(f"  {c.verdict:<4}  {c.expectation.text:<{width}}  worst: {observed}")
     if args.summary:
         _write_json(args.summary, _summary(result, args))
     print("PASSED" if result.passed else "FAILED")

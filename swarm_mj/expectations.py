@@ -6,6 +6,8 @@ Pure python + numpy. Grammar (one check per string)::
 
 OP is one of ``>=``, ``>``, ``<=``, ``<``, ``==``. Without a time the check applies ``always``.
 ``at t=T`` uses the metric sample nearest to T; ``after t=T`` every sample with t >= T.
+The coverage metrics (:mod:`swarm_mj.coverage`) are evaluated every 0.5 s where a check names one
+(every 2 s otherwise) and at the last sample, and hold their value in between.
 """
 
 from __future__ import annotations
@@ -35,14 +37,21 @@ METRICS: dict[str, str] = {
     "estimation_error_isolated": "the same over robots with no neighbour (NaN if none), m/s^2",
     "saturated_fraction": "fraction of live robots whose actuator force is at its limit on an axis",
     "live_robots": "number of robots still working (not failed)",
-    "mean_sq_radius": "mean over live robots of (r/R)^2, r/R their normalised distance from the region's "
-    "centre (eq. 8 level); 0.5 for an evenly filled disc, -> 1 when they crowd the rim",
-    "largest_gap": "diameter of the largest empty circle centred in the region, over the hexagonal "
-    "spacing sqrt(2A/(sqrt(3)N)) of its N live robots (worst formation; grid of spacing/5; every "
-    "0.1 s where an expectation checks it, else every 1 s)",
+    "mean_sq_radius": "mean over a formation's robots of rho^2, rho their normalised radius in the region's "
+    "own axes; the formation farthest from 0.5 (an even fill), -> 1 when robots crowd the rim",
+    "rim_share": "share of a formation's robots with rho > 0.9 (0.19 for an even fill); the largest",
+    "empty_circle": "diameter of the largest robot-free circle contained in the region, over the hexagonal "
+    "spacing sqrt(2A/(sqrt(3)N)) (1.15 for a lattice); the largest over formations",
+    "empty_area": "share of a region's area farther than one spacing from every robot (0 for a lattice); "
+    "the largest over formations",
+    "local_density": "median over live robots of k/(pi r_k^2), k = 6 nearest in their own formation, "
+    "robots/m^2",
+    "density_ratio": "in a formation of several groups, median local density of a later group's robots "
+    "over the first group's (1 when they spread alike)",
+    "merge_density_change": "local_density over its value just before the first merge, minus 1 (NaN before)",
     "density": "live robots inside their regions per m^2 of region (merged regions counted once)",
-    "density_change": "density over the density just before the first merge, minus 1 (NaN before)",
-    "merge_time": "time the first merge started, s (NaN before)",
+    "merge_time": "time the first merge event started (from the references), s (NaN before)",
+    "merge_sensed_time": "first time a robot sensed a robot of another group, s (NaN before)",
     "mean_range": "mean detection range d_i of the live robots, m",
 }
 
@@ -74,12 +83,22 @@ class Expectation:
 
 @dataclass(frozen=True)
 class CheckResult:
-    """The outcome of one check: ``observed`` is the worst value over the checked samples."""
+    """The outcome of one check: ``observed`` is the worst value over the checked samples.
+
+    ``applicable`` is False for a check that cannot fail in the run's dynamics (a contact count with
+    contacts disabled): it is reported as "n/a" and counts neither for nor against the run.
+    """
 
     expectation: Expectation
     passed: bool
     observed: float | None
     observed_time: float | None
+    applicable: bool = True
+
+    @property
+    def verdict(self) -> str:
+        """``PASS``, ``FAIL`` or ``n/a``."""
+        return "n/a" if not self.applicable else "PASS" if self.passed else "FAIL"
 
 
 def parse_expectation(text: str) -> Expectation:

@@ -248,18 +248,3 @@ def grid_points(shape: Shape, step: float) -> FloatArray:
     xx, yy = np.meshgrid(axis, axis)
     pts = np.stack([xx.ravel(), yy.ravel()], axis=1)
     return pts[inside(shape, pts, 0.0)]
-
-
-def largest_empty_circle(shape: Shape, rel: FloatArray, step: float) -> float:
-    """Diameter of the largest circle centred in the region that holds no robot, m.
-
-    Evaluated on a grid of pitch ``step`` (an underestimate by at most step * sqrt(2)). ``rel`` are
-    robot positions relative to p_r, (N, 2); with no robot, the region's largest diameter.
-    """
-    from swarm_mj.neighbors import nearest_distance
-
-    pts = grid_points(shape, step)  # (K, 2)
-    if len(rel) == 0 or len(pts) == 0:
-        return float(2.0 * max(shape.a, shape.b))
-    # cells of 10 grid pitches (about two robot spacings) hold a few robots each
-    return float(2.0 * np.max(nearest_distance(pts, rel, cell=10.0 * step)))

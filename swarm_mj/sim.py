@@ -17,27 +17,18 @@ import numpy as np
 from numpy.typing import NDArray
 
 from swarm_mj import controller as ctl
-from swarm_mj import regions
 from swarm_mj.config import Dynamics, FailEvent, Scenario
 from swarm_mj.events import Formations, choose_failures
-from swarm_mj.expectations import METRICS, CheckResult, evaluate, parse_expectation
+from swarm_mj.expectations import METRICS, CheckResult, Expectation, evaluate, parse_expectation
 from swarm_mj.initial import sample_initial_state
+from swarm_mj.metrics import CONTACT_METRICS, MetricSampler
 from swarm_mj.model import ModelIndex, compiled_model, index_model
-from swarm_mj.neighbors import neighbor_pairs
 from swarm_mj.plant import Plant
-from swarm_mj.walls import inside_walls, wall_bounds
 
 FloatArray = NDArray[np.float64]
 Status = Literal["completed", "diverged", "interrupted"]
 ProgressFn = Callable[[float, float, dict[str, float]], None]
 
-INSIDE_TOLERANCE = 0.05  # fraction of the region's size (issue #2)
-# Control steps between evaluations of the largest empty circle (about 1 ms at 100 robots, 80 ms at
-# 1,000): every 0.1 s at the default control period where an expectation checks it, else every 1 s.
-COVERAGE_EVERY_CHECKED = 10
-COVERAGE_EVERY = 100
-COVERAGE_METRICS = ("largest_gap",)
-GRID_PER_SPACING = 5  # grid points per expected spacing for the largest empty circle
 _WARNINGS = (
     (mujoco.mjtWarning.mjWARN_BADQACC, "MuJoCo reported a bad acceleration"),
     (mujoco.mjtWarning.mjWARN_CNSTRFULL, "MuJoCo's constraint arena overflowed"),
@@ -94,7 +85,7 @@ class RunResult:
     @property
     def passed(self) -> bool:
         """True when the run completed and every expectation held."""
-        return self.status == "completed" and all(c.passed for c in self.checks)
+        return self.status == "completed" and all(c.passed for c in self.checks if c.applicable)
 
     def window_means(self, window: float = 5.0) -> dict[str, list[float]]:
         """Mean of every metric over consecutive windows [0, w), [w, 2w), ... of simulated time."""
@@ -127,7 +118,8 @@ class RunResult:
             "wall_time": self.wall_time,
             "timings": {part: round(seconds, 6) for part, seconds in self.timings.items()},
             "checks": [
-                {"check": c.expectation.text, "passed": c.passed, "observed": c.observed,
+                {"check": c.expectation.text, "passed": c.passed if c.applicable else "n/a",
+                 "observed": c.observed,
                  "observed_time": c.observed_time}
                 for c in self.checks
             ],
@@ -141,11 +133,6 @@ class RunResult:
 def _json_number(x: float) -> float | None:
     """A metric value for JSON: rounded, and None where undefined (JSON has no NaN)."""
     return round(float(x), 6) if np.isfinite(x) else None
-
-
-def _rms_norm(x: FloatArray) -> float:
-    """RMS of the row norms of x (K, 2); NaN when K = 0 (a mean over no robot)."""
-    return float(np.sqrt(np.mean(np.sum(x**2, axis=1)))) if len(x) else float("nan")
 
 
 class Simulation:
@@ -193,15 +180,8 @@ class Simulation:
         self._failures: list[tuple[int, FailEvent]] = [
             (k, ev.fail) for k, ev in enumerate(scenario.events) if ev.fail is not None
         ]
-        self._coverage: dict[str, float] = {}
-        checked = {parse_expectation(e).metric for e in scenario.expect}
-        self._coverage_every = (COVERAGE_EVERY_CHECKED if checked.intersection(COVERAGE_METRICS)
-                                else COVERAGE_EVERY)
-        self._density_before = float("nan")
-        self._samples = 0
+        self.metrics = MetricSampler(scenario, self.params, self.plant, self.group)
         self.control_every = int(round(sim.control_period / sim.timestep))
-        walls = scenario.walls
-        self._wall_lo, self._wall_hi = wall_bounds(walls)  # (W, 2) each
 
     # --- what the robots know ------------------------------------------------------------------
 
@@ -239,15 +219,6 @@ class Simulation:
 
     # --- metrics -------------------------------------------------------------------------------
 
-    def _wall_overlaps(self, p: FloatArray) -> int:
-        """Robots whose centre is inside a wall: what the idealised (point-robot) model violates.
-
-        A body touching a wall is a robot-wall contact, counted by MuJoCo in the contact dynamics.
-        """
-        if len(self._wall_lo) == 0:
-            return 0
-        return int(np.count_nonzero(np.any(inside_walls(p, self._wall_lo, self._wall_hi), axis=1)))
-
     def _normal_force(self) -> float:
         """Total normal force of the current contacts, N (frictionless condim-1 rows: one each)."""
         ncon = self.data.ncon
@@ -261,90 +232,6 @@ class Simulation:
         owner = self.index.geom_robot[self.data.contact.geom[:ncon]]  # (ncon, 2)
         robot_robot = int(np.count_nonzero(np.all(owner >= 0, axis=1)))
         return robot_robot, ncon - robot_robot
-
-    def _sample(self, t: float, out: ctl.ControlOutput, shapes: tuple[regions.Shape, ...],
-                refs: FloatArray, v_refs: FloatArray, p: FloatArray, v: FloatArray,
-                contacts: tuple[int, int], contact_force: float = 0.0) -> dict[str, float]:
-        live = self.active
-        pl, vl, gl = p[live], v[live], self.group[live]
-        radius = self.scenario.robots.radius
-        metric_range = max(self.params.detection_range, 4.0 * radius)
-        sensed = out.ranges[live] if out.ranges is not None else np.zeros(0)
-        if len(sensed) and float(sensed.min()) >= metric_range:
-            # the controller's pairs hold every pair within metric_range (each robot senses at
-            # least that far), so the minimum over them, capped at metric_range, is the same
-            i, j = out.pairs
-            q = p
-        else:
-            i, j = neighbor_pairs(pl, metric_range)
-            q = pl
-        closest = float(np.min(np.linalg.norm(q[i] - q[j], axis=1))) if len(i) else metric_range
-        min_distance = min(closest, metric_range)
-        f_err = out.f_hat[live] - self.plant.f(vl)
-        robots = self.scenario.robots
-        force = robots.mass * out.u[live]  # what the motors are asked for, N
-        applied = np.clip(force, -robots.force_limit, robots.force_limit) / robots.mass  # m/s^2
-        inside = np.zeros(len(pl), dtype=bool)
-        violation = np.zeros(len(pl))
-        rho = np.zeros(len(pl))
-        one_group = len(shapes) == 1
-        for g in ([0] if one_group else np.unique(gl)):
-            mine = slice(None) if one_group else gl == g
-            rel = pl[mine] - refs[g][None, :]
-            inside[mine] = regions.inside(shapes[g], rel, INSIDE_TOLERANCE)
-            violation[mine] = regions.violation(shapes[g], rel)
-            rho[mine] = regions.normalized_level(shapes[g], rel)[0]
-        v_r = v_refs[gl] if len(gl) else np.zeros((0, 2))
-
-        # One formation per region: a merged set of groups counts once.
-        label = np.asarray(self.formations.formation_of_group())
-        if not len(gl):
-            formations = np.zeros(0, dtype=np.int64)
-        else:
-            formations = label[:1] if one_group else np.unique(label[gl])
-        area = sum(shapes[f].area for f in formations)
-        density = float(np.count_nonzero(inside) / area) if area > 0 else float("nan")
-        merge_start = self.formations.merge_start
-        if merge_start is None:
-            self._density_before = density
-            density_change = float("nan")
-        else:
-            density_change = density / self._density_before - 1.0
-
-        if self._samples % self._coverage_every == 0 or not self._coverage:
-            gap = 0.0
-            for f in formations:
-                members = label[gl] == f
-                spacing = regions.expected_spacing(shapes[f].area, int(np.count_nonzero(members)))
-                lec = regions.largest_empty_circle(shapes[f], pl[members] - refs[f][None, :],
-                                                   spacing / GRID_PER_SPACING)
-                gap = max(gap, lec / spacing)
-            self._coverage = {"largest_gap": gap if len(formations) else float("nan")}
-        self._samples += 1
-        mean = (lambda x: float(np.mean(x))) if len(pl) else (lambda x: float("nan"))
-        return {
-            "inside_fraction": mean(inside),
-            "max_violation": float(np.max(violation)) if len(pl) else float("nan"),
-            "min_distance": min_distance,
-            "control_effort": float(np.mean(np.sum(applied**2, axis=1))) if len(applied) else 0.0,
-            "contact_force": float(contact_force),
-            "robot_robot_contacts": float(contacts[0]),
-            "robot_wall_contacts": float(contacts[1]),
-            "wall_penetrations": float(self._wall_overlaps(pl)),
-            "mean_speed_error": mean(np.linalg.norm(vl - v_r, axis=1)),
-            "consensus_error": float(np.sqrt(mean(np.sum(out.e_s[live] ** 2, axis=1)))),
-            "weight_norm": float(np.sqrt(np.sum(out.weight_norm_sq[live]))),
-            "estimation_error": float(np.sqrt(mean(np.sum(f_err**2, axis=1)))),
-            "estimation_error_isolated": _rms_norm(f_err[out.degree[live] == 0]),
-            "saturated_fraction": mean(np.any(np.abs(force) >= robots.force_limit, axis=1)),
-            "live_robots": float(len(pl)),
-            "mean_sq_radius": mean(rho**2),
-            "largest_gap": self._coverage["largest_gap"],
-            "density": density,
-            "density_change": density_change,
-            "merge_time": float("nan") if merge_start is None else merge_start,
-            "mean_range": mean(out.ranges[live]) if out.ranges is not None else float("nan"),
-        }
 
     def _divergence(self, t: float, p: FloatArray, v: FloatArray) -> str:
         limit = self.scenario.simulation.speed_limit
@@ -367,6 +254,13 @@ class Simulation:
         return (f"diverged at t={t:.3f} s: robot(s) {robots} reached {fastest:.3g} m/s "
                 f"(simulation.speed_limit {limit:g}); likely cause: the unknown dynamics f_i outgrew "
                 "the control authority (raise robots.force_limit or the network's gain)")
+
+    def _check(self, exp: Expectation, result: RunResult) -> CheckResult:
+        """Evaluate one expectation; a contact metric in the ideal dynamics is not applicable."""
+        checked = evaluate(exp, result.times, result.metrics)
+        if exp.metric in CONTACT_METRICS and self.scenario.simulation.dynamics == "ideal":
+            return replace(checked, passed=False, applicable=False)
+        return checked
 
     # --- the loop ------------------------------------------------------------------------------
 
@@ -424,8 +318,10 @@ class Simulation:
                     tock = clock()
                     spent["control"] += tock - tick
                     mean_force = impulse / control_dt if k else 0.0  # N, over the last period
-                    sample = self._sample(t, out, group_shapes, p_refs, v_refs, p, v,
-                                          (contacts[0], contacts[1]), mean_force)
+                    sample = self.metrics.sample(
+                        t, out, group_shapes, p_refs, v_refs, p, v, self.active,
+                        self.formations.formation_of_group(), self.formations.merge_start,
+                        (contacts[0], contacts[1]), mean_force, last=k == n_steps)
                     self.state = new_state
                     d.ctrl[idx.ctrl] = mass * out.u
                     times.append(t)
@@ -491,7 +387,7 @@ class Simulation:
             wall_time=wall,
             timings=spent,
         )
-        result.checks = [evaluate(parse_expectation(e), result.times, result.metrics) for e in sc.expect]
+        result.checks = [self._check(parse_expectation(e), result) for e in sc.expect]
         return result
 
 

@@ -212,14 +212,8 @@ def test_inert_bodies_are_repelled_as_obstacles_but_are_not_neighbours():
     np.testing.assert_allclose(out.u[0], [-min(2 * params.k_q * params.apf_c / 0.5**3, params.apf_accel_max), 0.0])  # noqa: E501
 
 
-def test_largest_empty_circle_and_expected_spacing():
+def test_expected_spacing():
     assert math.isclose(regions.expected_spacing(math.sqrt(3) / 2 * 4.0 * 10, 10), 2.0)
-    shape = regions.circle(5.0)
-    # one robot at the centre: the largest circle centred in the disc and free of it has radius 5
-    d = regions.largest_empty_circle(shape, np.zeros((1, 2)), 0.05)
-    assert 2 * 5.0 - 0.1 <= d <= 2 * 5.0
-    lattice = _hex(1.0, 5.6)  # covers the disc: every hole is a lattice triangle's circumcircle
-    assert regions.largest_empty_circle(shape, lattice, 0.05) <= 2 / math.sqrt(3) + 1e-9
 
 
 @pytest.mark.slow
@@ -243,4 +237,4 @@ def test_robot_loss_survivors_refill_the_circle_better_than_with_a_fixed_range(d
     assert [c.expectation.text for c in adaptive.checks if not c.passed] == []
     k = int(np.argmin(np.abs(adaptive.times - 30.0)))
     assert abs(adaptive.metrics["mean_sq_radius"][k] - 0.5) < abs(fixed.metrics["mean_sq_radius"][k] - 0.5)
-    assert adaptive.metrics["largest_gap"][k] < fixed.metrics["largest_gap"][k]
+    assert adaptive.metrics["empty_circle"][k] < fixed.metrics["empty_circle"][k]

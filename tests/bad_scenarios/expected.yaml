@@ -1,7 +1,7 @@
 # The exact one-line message of each bad scenario in this folder; {path} is the file's path.
 bad_dynamics.yaml: '{path}:6: simulation.dynamics: ''soft'' is not allowed; use one of ''contact'', ''ideal'''
 bad_expectation_grammar.yaml: '{path}:7: expect[0]: ''inside_fraction is high'' is not a check; write ''METRIC OP NUMBER [at t=T | after t=T | always | at end]'''
-bad_expectation_metric.yaml: '{path}:7: expect[0]: ''insde_fraction'' is not a metric; use one of inside_fraction, max_violation, min_distance, control_effort, contact_force, robot_robot_contacts, robot_wall_contacts, wall_penetrations, mean_speed_error, consensus_error, weight_norm, estimation_error, estimation_error_isolated, saturated_fraction, live_robots, mean_sq_radius, largest_gap, density, density_change, merge_time, mean_range'
+bad_expectation_metric.yaml: '{path}:7: expect[0]: ''insde_fraction'' is not a metric; use one of inside_fraction, max_violation, min_distance, control_effort, contact_force, robot_robot_contacts, robot_wall_contacts, wall_penetrations, mean_speed_error, consensus_error, weight_norm, estimation_error, estimation_error_isolated, saturated_fraction, live_robots, mean_sq_radius, rim_share, empty_circle, empty_area, local_density, density_ratio, merge_density_change, density, merge_time, merge_sensed_time, mean_range'
 bad_solver.yaml: '{path}:6: simulation.solver: ''fast'' is not allowed; use one of ''CG'', ''Newton'', ''PGS'''
 binary_garbage.yaml: '{path}: not a text file (it is not valid UTF-8)'
 bool_for_number.yaml: '{path}:1: robots.radius: True is not a number'
