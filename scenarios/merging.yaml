@@ -7,7 +7,7 @@
 # reference crosses 12 m, and shorter blends (4 s: 4.5 m/s, 6 s: 3 m/s peak across the motion)
 # drove B's robots to speeds where the paper's f_i ~ v_y^3 outgrew the actuators (3 of 10 seeds
 # diverged with 6 s). B starts at up to 3 m/s per axis (4 m/s: seed 9 diverged within 1.3 s). The
-# fixed detection range is used: with the adaptive one 1-2 robot pairs stayed jammed in contact.
+# controller is the one law of every paper scenario (ControllerParams' defaults; README "One law").
 description: "Lan et al. 2018, §4.3: two moving formations merge into one of equal density"
 seed: 0
 robots: {count: 100, radius: 0.2, mass: 1.0, force_limit: 30.0}
@@ -24,11 +24,6 @@ groups:
     initial: {center: [0.0, -24.0], size: [16.0, 12.0], speed_max: 3.0, min_separation: 0.6}
     reference: {position: [0.0, -20.0], velocity: [5.0, 0.13]}
     regions: [{start: 0.0, shape: circle, radius: 5.0}]
-controller:
-  # Group B's robots start up to 10 m below their small circle; pulled up at the core's 2 m/s on
-  # top of v_r, one of them (seed 9) overshot to v = (7, 4.4) m/s, where the paper's f_i outgrew the
-  # feedback. 1.5 m/s keeps every seed 0-9 clear of that.
-  shape_speed_max: 1.5
 events:
   - merge: {groups: [A, B], trigger: touch, radius: 0.0, velocity: [5.0, 0.0], blend: 10.0}
 simulation: {timestep: 0.002, control_period: 0.01, duration: 33.0}

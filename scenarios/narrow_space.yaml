@@ -25,12 +25,6 @@ walls:
   # front reaches the walls, and its rear (p_r - 18 m) leaves them at t = 25.2 s.
   - {center: [103.0, 13.5], size: [10.0, 13.0]}
   - {center: [103.0, -13.5], size: [10.0, 13.0]}
-controller:
-  # A shorter detection range than the default 1.5 m: the swarm is then less compressed against the
-  # region's boundary, so the adaptive law absorbs less APF pressure and its estimate of f_i improves
-  # over the run (README: "The adaptive network is needed"); the minimum spacing stays above 0.49 m.
-  detection_range: 1.0  # m
-  apf_c: 2.0            # m^4/s^2
 simulation:
   timestep: 0.002       # s
   control_period: 0.01  # s

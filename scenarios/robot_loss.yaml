@@ -1,8 +1,9 @@
 # Paper §4.2 (Figure 2): the swarm of §4.1 forms its circle; at t = 20 s two thirds of the robots
 # fail. The survivors are not told: each notices only that it senses fewer robots, and its adaptive
-# detection range (controller.range_mode: adaptive) grows until the survivors fill the whole circle
-# again. Compare with the fixed range: --set controller.range_mode=fixed. Inert failures (bodies stay
-# in the way): --set events.0.fail.mode=inert.
+# detection range (the one law's range_mode: adaptive) grows until the survivors fill the whole
+# circle again. Compare with the fixed range: --set controller.range_mode=fixed. Inert failures
+# (bodies stay in the way): --set events.0.fail.mode=inert. Less residual motion (README "The
+# taper"): --set controller.apf_taper=0.2 --set controller.range_factor=1.3.
 description: "Lan et al. 2018, §4.2: two thirds of the robots fail; the rest refill the circle"
 seed: 0
 robots:
@@ -20,19 +21,6 @@ reference:
   velocity: [5.0, 0.0]   # m/s
 regions:
   - {start: 0.0, shape: circle, radius: 10.0}
-controller:
-  range_mode: adaptive   # d_i = 1.1 x the spacing that fills the region at the sensed density
-  # The APF as a velocity offset (a gradient flow, T_c = 0.3 s, at most 1 m/s) about which the
-  # consensus is measured; as a force, the consensus and the network resist every rearrangement
-  # and the survivors' holes close at centimetres per second (README: "Loss of robots").
-  apf_mode: velocity
-  apf_speed_gain: 0.3    # s
-  apf_speed_max: 1.0     # m/s
-  # |v_is + v_ic| <= 1.5 m/s on the way in (default 2): an isolated robot coming in diagonally at
-  # 2 m/s sits at the edge of the paper's f_i runaway (fixed range, seed 0 diverged at 0.84 s)
-  shape_speed_max: 1.5   # m/s
-  # Less residual motion, a thinner margin on the gap (README: "The taper"): --set
-  # controller.apf_taper=0.2 --set controller.range_factor=1.3 --set controller.apf_speed_gain=0.5
 events:
   - fail: {time: 20.0, fraction: 0.6667, mode: vanish}   # 67 of 100, drawn from the seed
 simulation:

@@ -492,6 +492,7 @@ def _validate(s: Scenario, conv: _Converter) -> None:
         (("controller", "obstacle_range"), s.controller.obstacle_range),
         (("controller", "apf_speed_gain"), s.controller.apf_speed_gain),
         (("controller", "apf_speed_max"), s.controller.apf_speed_max),
+        (("controller", "boundary_image_factor"), s.controller.boundary_image_factor),
     ]
     for path, value in positive:
         _require(value > 0 and math.isfinite(value), conv, path,

@@ -48,13 +48,17 @@ and the network resist it: with the paper's leakage the weights settle where Phi
 crowd moves through itself like a very viscous fluid (holes left by failed robots closed at
 centimetres per second). ``"velocity"`` turns the push into a bounded velocity offset v_ic, a
 gradient flow on the APF potential, and measures eq. (13)-(14) about each robot's own formation
-velocity::
+velocity v_r + v_is + v_ic::
 
-    e_iv  = sum_j [(v_i - v_ic) - (v_j - v_jc)]
+    e_iv  = sum_j [(v_i - v_is - v_ic) - (v_j - v_js - v_jc)]
     e_ivr = v_i - v_r - v_is - v_ic
 
-so a robot that moves as its APF asks has e_is = 0 and nothing resists it. Robots share v_j - v_jc
-instead of v_j. With v_ic = 0 this is eq. (13)-(14) exactly.
+so a robot that moves as its region and APF terms ask has e_is = 0 and nothing resists it. Robots
+share v_j - v_js - v_jc instead of v_j. With v_is = v_ic = 0 (inside the region, no neighbour
+within d) this is eq. (13)-(14) exactly. Sharing v_j - v_jc alone (v_js left in) let the robots
+already inside hold back each one coming in: its consensus error sum_j v_is asked it to slow to
+about beta / (d_i + beta) of its shape speed, and the swarm was 83-84% inside at t = 10 s in
+narrow_space (README: "One law").
 
 Decisions the paper leaves open are fields of :class:`ControllerParams`; see the README for the
 evidence behind the defaults.
@@ -99,7 +103,8 @@ class ControllerParams:
         detection_range: Detection range d of §3.2, m, in ``"fixed"`` range mode (and the start value
             of every d_i in ``"adaptive"`` mode). Not given by the paper.
         range_mode: ``"fixed"`` (d = detection_range for all) or ``"adaptive"`` (each robot's own
-            d_i from the density it senses; see the module docstring).
+            d_i from the density it senses; see the module docstring). Default ``"adaptive"``: the
+            one law of every paper scenario, which fills its region (README "One law").
         range_factor: kappa of the adaptive rule: d_i = kappa times the spacing that fills the region
             at the sensed density. Dimensionless.
         sensing_horizon: How far a robot senses others to estimate the density, m; also the largest
@@ -116,6 +121,13 @@ class ControllerParams:
             the region's boundary (a virtual neighbour at twice its distance to the boundary, sensed
             within d_i like a robot). Robots then keep about half a spacing inside the boundary, as
             the centre of an equal-area cell does, instead of lining the rim.
+        boundary_image_factor: Distance from a robot to its boundary image over its distance to the
+            boundary; 2 is the mirror image, which left the outer row about 0.42 spacings inside
+            the boundary (for 100 robots in 10 m at rho = 0.92, rim share 0.29-0.32); 1.5 leaves
+            it about 0.56 spacings in (README "One law").
+        apf_outside_yields: Robots outside the region drop the part of their APF offset that
+            opposes their shape offset (see :func:`apf_velocity_offset`); False kept narrow_space
+            87-94% inside at t = 10 s (README "One law").
         apf_accel_max: Bound on |k_q grad Psi_i|, m/s^2: in ``"adaptive"`` mode on the robots',
             images' and obstacles' push together (with c_i growing like d_i^3 the near field would
             otherwise saturate the actuators and hand the robot to the paper's runaway f_i); in
@@ -127,7 +139,8 @@ class ControllerParams:
             ``apf_mode="velocity"``).
         apf_mode: ``"force"`` (eq. 12: u_i^c = -k_q grad Psi_i is added to u_i, as written) or
             ``"velocity"`` (the push becomes a velocity offset v_ic of each robot's own formation
-            velocity; see the module docstring and :func:`apf_velocity_offset`).
+            velocity; see the module docstring and :func:`apf_velocity_offset`). Default
+            ``"velocity"``, the one law.
         apf_taper: Fraction of the detection range over which the APF fades smoothly to zero
             (see :func:`range_taper`); 0 is eq. (9) as written, which drops to zero at d. With
             ``c_i`` growing like d_i^3, the jump at d_i is large, and robots crossing it kept the
@@ -154,18 +167,20 @@ class ControllerParams:
     k_F: float = 0.5
     apf_c: float = 4.0
     detection_range: float = 1.5
-    range_mode: RangeMode = "fixed"
+    range_mode: RangeMode = "adaptive"
     range_factor: float = 1.1
     sensing_horizon: float = 6.0
     range_min: float = 0.6
     range_time_constant: float = 1.0
     apf_scales_with_range: bool = True
     boundary_images: bool = True
+    boundary_image_factor: float = 1.5
+    apf_outside_yields: bool = True
     apf_accel_max: float = 10.0
     obstacle_range: float = 1.0
     shape_mode: ShapeMode = "velocity"
     shape_speed_max: float = 2.0
-    apf_mode: ApfMode = "force"
+    apf_mode: ApfMode = "velocity"
     apf_taper: float = 0.0
     apf_speed_gain: float = 0.3
     apf_speed_max: float = 1.0
@@ -288,8 +303,9 @@ def apf_velocity_offset(
         return v_ic
     s_norm = np.linalg.norm(shape_offset, axis=1, keepdims=True)  # (N, 1)
     s_hat = shape_offset / np.maximum(s_norm, 1e-12)
-    against = np.minimum(np.einsum("nk,nk->n", v_ic, s_hat), 0.0)[:, None] * (s_norm > 1e-9)
-    v_ic = v_ic - against * s_hat
+    if params.apf_outside_yields:
+        against = np.minimum(np.einsum("nk,nk->n", v_ic, s_hat), 0.0)[:, None] * (s_norm > 1e-9)
+        v_ic = v_ic - against * s_hat
     return _bounded(shape_offset + v_ic, params.shape_speed_max) - shape_offset
 
 
@@ -394,7 +410,7 @@ def boundary_image_push(
                                                 min(shape.a_in, shape.b_in)))
     for m, gap in enumerate(bounds):
         normal = grad[:, m] / np.maximum(np.linalg.norm(grad[:, m], axis=1, keepdims=True), 1e-12)
-        r = np.maximum(2.0 * gap, params.min_distance)  # distance to the image
+        r = np.maximum(params.boundary_image_factor * gap, params.min_distance)  # to the image
         near = (gap > 0) & (r <= ranges)
         mag = 2.0 * params.k_q * c[near] / r[near] ** 3
         if params.apf_taper > 0:
@@ -608,7 +624,12 @@ def step(
         # the APF becomes part of each robot's own formation velocity v_r + v_is + v_ic, and
         # eq. (13)-(14) measure velocities about it (module docstring)
         v_ic = apf_velocity_offset(params, apf, shape if params.shape_mode == "velocity" else None)
-        e_v, e_vr, degree = errors(v - v_ic)
+        if params.shape_mode == "velocity":
+            # robots share v_j - v_js - v_jc: a robot that moves as its own shape and APF offsets
+            # ask has e_is = 0, and the neighbours inside no longer hold back one coming in
+            e_v, e_vr, degree = errors(v - v_ic - shape)
+        else:
+            e_v, e_vr, degree = errors(v - v_ic)
         apf = np.zeros_like(apf)
     else:
         e_v, e_vr, degree = errors(v)
@@ -623,7 +644,7 @@ def step(
 
     if params.range_mode == "adaptive":
         apf = _bounded(apf, params.apf_accel_max)
-    if params.shape_mode == "velocity":
+    if params.shape_mode == "velocity" and params.apf_mode != "velocity":
         e_vr = e_vr - shape  # eq. (14) about v_r + v_is
     e_s = e_v + params.beta * e_vr  # eq. (15), (N_a, 2)
 

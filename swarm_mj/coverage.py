@@ -126,13 +126,29 @@ def empty_area(shape: regions.Shape, rel: FloatArray) -> float:
     return float(np.mean(nearest_distance(pts, rel, cell=10.0 * step) > a))
 
 
-def knn_density(p: FloatArray, k: int = DENSITY_K) -> FloatArray:
+def _unit_disc(k: int = 256) -> FloatArray:
+    """k nearly uniform points in the unit disc (a sunflower pattern), (k, 2); deterministic."""
+    n = np.arange(k) + 0.5
+    theta = np.pi * (3.0 - np.sqrt(5.0)) * n
+    return np.sqrt(n / k)[:, None] * np.stack([np.cos(theta), np.sin(theta)], axis=1)
+
+
+_DISC = _unit_disc()
+
+
+def knn_density(p: FloatArray, k: int = DENSITY_K, shape: regions.Shape | None = None) -> FloatArray:
     """Local density of each robot, k / (pi r_k^2), r_k the distance to its k-th nearest other robot,
     robots per m^2, (N,); NaN for every robot when there are k or fewer.
 
+    With ``shape`` (``p`` then relative to its reference point), the disc's area is taken only where
+    it lies in the region, k / |disc(p_i, r_k) & region| (measured on 256 points of the disc): robots
+    at the boundary then read the density of the fill, not about half of it, so a group that sits at
+    the edge of a formation compares fairly with one inside it.
+
     On a hexagonal lattice at spacing a (the six nearest at a) this is 6 / (pi a^2), 1.65 times the
-    lattice's nominal density 2 / (sqrt(3) a^2); robots at a formation's edge read lower. Compare
-    like with like (two groups in one formation, two filled circles), never against N / A.
+    lattice's nominal density 2 / (sqrt(3) a^2); a sunflower or random fill reads about its nominal
+    density. Compare like with like (two groups in one formation, two filled circles), never
+    against N / A.
     """
     n = len(p)
     if n <= k:
@@ -145,24 +161,32 @@ def knn_density(p: FloatArray, k: int = DENSITY_K) -> FloatArray:
         d2 = sq[s:e, None] - 2.0 * p[s:e] @ p.T + sq[None, :]
         d2[np.arange(e - s), np.arange(s, e)] = np.inf  # not its own neighbour
         r_k[s:e] = np.sqrt(np.maximum(np.partition(d2, k - 1, axis=1)[:, k - 1], 0.0))
-    return k / (np.pi * np.maximum(r_k, 1e-12) ** 2)
+    r_k = np.maximum(r_k, 1e-12)
+    area = np.pi * r_k**2
+    if shape is not None:
+        pts = p[:, None, :] + r_k[:, None, None] * _DISC[None, :, :]  # (N, K, 2)
+        share = regions.inside(shape, pts.reshape(-1, 2), 0.0).reshape(n, -1).mean(axis=1)
+        area = area * np.maximum(share, 1.0 / len(_DISC))
+    return k / area
 
 
-def median_density(p: FloatArray, k: int = DENSITY_K) -> float:
+def median_density(p: FloatArray, k: int = DENSITY_K, shape: regions.Shape | None = None) -> float:
     """Median over robots of :func:`knn_density`, robots per m^2; NaN with k or fewer robots."""
     if len(p) <= k:
         return float("nan")
-    return float(np.median(knn_density(p, k)))
+    return float(np.median(knn_density(p, k, shape)))
 
 
-def density_ratio(p: FloatArray, members: NDArray[np.bool_], k: int = DENSITY_K) -> float:
+def density_ratio(p: FloatArray, members: NDArray[np.bool_], k: int = DENSITY_K,
+                  shape: regions.Shape | None = None) -> float:
     """Median local density of the robots in ``members`` over that of the others, one formation.
 
     Each robot's k nearest are taken among all of ``p`` (the whole formation), so two groups spread
-    evenly through one region read 1; a group packed at twice the other's density reads 2. NaN when
-    either side is empty or the formation has k or fewer robots.
+    evenly through one region read 1; a group packed at twice the other's density reads 2. With
+    ``shape``, the edge-corrected density of :func:`knn_density`. NaN when either side is empty or
+    the formation has k or fewer robots.
     """
     if len(p) <= k or not members.any() or members.all():
         return float("nan")
-    rho = knn_density(p, k)
+    rho = knn_density(p, k, shape)
     return float(np.median(rho[members]) / np.median(rho[~members]))

@@ -80,12 +80,12 @@ def coverage(formations: list[Formation], p: FloatArray) -> dict[str, float]:
         lec.append(cv.largest_empty_circle(f.shape, rel))
         empty.append(cv.empty_area(f.shape, rel))
         if len(rel) > cv.DENSITY_K:
-            densities.append(cv.knn_density(rel))
+            densities.append(cv.knn_density(rel, shape=f.shape))
         first = f.groups.min() if len(f.groups) else 0
         for g in np.unique(f.groups):
             if g != first:
-                ratios.append(cv.density_ratio(rel[(f.groups == g) | (f.groups == first)],
-                                               f.groups[(f.groups == g) | (f.groups == first)] == g))
+                pair = (f.groups == g) | (f.groups == first)
+                ratios.append(cv.density_ratio(rel[pair], f.groups[pair] == g, shape=f.shape))
     nan = float("nan")
     finite_max = (lambda xs: float(np.nanmax(xs)) if np.any(np.isfinite(xs)) else nan)
     return {

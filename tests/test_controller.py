@@ -10,6 +10,8 @@ from swarm_mj import controller as ctl
 from swarm_mj import regions
 
 PARAMS = ctl.ControllerParams()
+# eq. (9)-(15) as written: one fixed detection range, the APF as a force
+LITERAL = ctl.ControllerParams(range_mode="fixed", apf_mode="force")
 CIRCLE = regions.circle(5.0)
 
 
@@ -61,14 +63,14 @@ def test_velocity_mode_is_eq_20_inside_the_region():
 
 
 def test_apf_repels_symmetrically_within_detection_range_only():
-    d = PARAMS.detection_range
-    near = _step(PARAMS, _obs([[0.0, 0.0], [0.8 * d, 0.0]], [[0.0, 0.0], [0.0, 0.0]]))[0]
+    d = LITERAL.detection_range
+    near = _step(LITERAL, _obs([[0.0, 0.0], [0.8 * d, 0.0]], [[0.0, 0.0], [0.0, 0.0]]))[0]
     assert near.u[0, 0] < 0 < near.u[1, 0]
     np.testing.assert_allclose(near.u.sum(axis=0), 0.0, atol=1e-12)  # equal and opposite
     # eq. (9)-(12): |u| = 2 k_q c / r^3
     r = 0.8 * d
-    assert np.isclose(abs(near.u[1, 0]), 2 * PARAMS.k_q * PARAMS.apf_c / r**3)
-    apart = _step(PARAMS, _obs([[0.0, 0.0], [1.01 * d, 0.0]], [[0.0, 0.0], [0.0, 0.0]]))[0]
+    assert np.isclose(abs(near.u[1, 0]), 2 * LITERAL.k_q * LITERAL.apf_c / r**3)
+    apart = _step(LITERAL, _obs([[0.0, 0.0], [1.01 * d, 0.0]], [[0.0, 0.0], [0.0, 0.0]]))[0]
     np.testing.assert_array_equal(apart.u, 0.0)
 
 
@@ -76,12 +78,12 @@ def test_velocity_consensus_error_matches_eq_13_to_15():
     p = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [3.0, 3.0]]  # all inside the circle
     v = [[1.0, 0.0], [0.0, 2.0], [-1.0, 0.5], [3.0, 3.0]]
     v_r = np.array([0.5, 0.5])
-    out, _ = _step(PARAMS, _obs(p, v, v_r=v_r))
+    out, _ = _step(LITERAL, _obs(p, v, v_r=v_r))
     va = np.asarray(v)
     expected = np.zeros((4, 2))
     neighbours = {0: [1, 2], 1: [0, 2], 2: [0, 1], 3: []}  # 1-2 are 1.41 m apart, within 1.5 m
     for i, js in neighbours.items():
-        expected[i] = sum((va[i] - va[j] for j in js), np.zeros(2)) + PARAMS.beta * (va[i] - v_r)
+        expected[i] = sum((va[i] - va[j] for j in js), np.zeros(2)) + LITERAL.beta * (va[i] - v_r)
     np.testing.assert_allclose(out.e_s, expected)
     assert out.degree.tolist() == [2, 2, 2, 0]
 
@@ -216,15 +218,15 @@ def test_velocity_apf_never_holds_a_robot_outside_its_region():
 
 
 def test_apf_taper_fades_the_push_to_zero_at_the_range_and_leaves_the_near_field():
-    tapered = replace(PARAMS, apf_taper=0.2, network=False)
-    d = PARAMS.detection_range
+    tapered = replace(LITERAL, apf_taper=0.2, network=False)
+    d = LITERAL.detection_range
     r = np.array([0.5 * d, 0.8 * d, 0.9 * d, 0.999 * d, d])
     f = ctl.range_taper(tapered, r, d)
     np.testing.assert_array_equal(f[:2], 1.0)  # inside (1 - 0.2) d: eq. (9) unchanged
     assert 0.0 < f[3] < f[2] < 1.0 and f[4] == 0.0  # smooth fade to zero at d, no jump
-    np.testing.assert_array_equal(ctl.range_taper(PARAMS, r, d), 1.0)  # apf_taper = 0: eq. (9)
+    np.testing.assert_array_equal(ctl.range_taper(LITERAL, r, d), 1.0)  # apf_taper = 0: eq. (9)
     # a pair at 0.9 d: the push is eq. (12)'s, times the factor
     p = [[0.0, 0.0], [0.9 * d, 0.0]]
-    plain, _ = _step(replace(PARAMS, network=False), _obs(p, np.zeros((2, 2))))
+    plain, _ = _step(replace(LITERAL, network=False), _obs(p, np.zeros((2, 2))))
     faded, _ = _step(tapered, _obs(p, np.zeros((2, 2))))
     np.testing.assert_allclose(faded.u, plain.u * f[2], rtol=1e-12)

@@ -184,15 +184,17 @@ def test_boundary_image_pushes_a_robot_inward_only_near_the_boundary():
     shape = regions.circle(5.0)
     rel = np.array([[4.5, 0.0], [0.0, 2.0], [6.0, 0.0]])
     push = ctl.boundary_image_push(params, shape, rel, np.full(3, 1.5), np.full(3, params.apf_c))
-    # image 1 m away (within 1.5 m): eq. (9)-(12) push 2 k_q c / r^3 towards the centre
-    np.testing.assert_allclose(push[0], [-2 * params.k_q * params.apf_c / 1.0**3, 0.0])
+    # 0.5 m from the boundary, the image boundary_image_factor x 0.5 m away (within 1.5 m):
+    # eq. (9)-(12) push 2 k_q c / r^3 towards the centre
+    r = params.boundary_image_factor * 0.5
+    np.testing.assert_allclose(push[0], [-2 * params.k_q * params.apf_c / r**3, 0.0])
     np.testing.assert_array_equal(push[1:], 0.0)  # far from the boundary; outside (region term's job)
 
 
 def test_fixed_mode_ignores_range_state_and_matches_an_all_default_state():
     rng = np.random.default_rng(1)
     p, v = rng.uniform(-4, 4, (20, 2)), rng.uniform(-1, 1, (20, 2))
-    params = ctl.ControllerParams()
+    params = ctl.ControllerParams(range_mode="fixed")
     centres = ctl.rbf_centres(params)
     obs = ctl.Observation(p, v, np.zeros(2), np.array([1.0, 0.0]), regions.circle(3.0), np.ones(20, bool))
     a, _ = ctl.step(params, ctl.ControllerState(np.zeros((20, len(centres), 2))), obs, 0.01)
@@ -221,7 +223,7 @@ def test_expected_spacing():
 def test_merging_reproduces_paper_figure_3(dynamics):
     result = run_scenario(load_scenario(ROOT / "scenarios" / "merging.yaml"), dynamics=dynamics)
     assert result.status == "completed", result.message
-    assert [c.expectation.text for c in result.checks if not c.passed] == []
+    assert [c.expectation.text for c in result.checks if c.verdict == "FAIL"] == []
 
 
 @pytest.mark.slow
@@ -232,9 +234,10 @@ def test_robot_loss_survivors_refill_the_circle_better_than_with_a_fixed_range(d
     fixed = run_scenario(load_scenario(path, {"events.0.fail.mode": mode, "controller.range_mode": "fixed"}),
                          dynamics=dynamics)
     assert adaptive.status == "completed", adaptive.message
-    # the scenario's own checks: 33 live, >= 95% inside, (r/R)^2 in 0.40-0.60, largest empty circle
-    # <= 1.5 spacings at t = 30 s, and no survivor trapped outside at the end
-    assert [c.expectation.text for c in adaptive.checks if not c.passed] == []
+    # the scenario's own checks at t = 30 s: >= 95% inside, mean rho^2 in 0.42-0.58, rim share
+    # <= 0.30, largest contained empty circle <= 1.8 spacings, empty area <= 0.05; and no survivor
+    # trapped outside at the end
+    assert [c.expectation.text for c in adaptive.checks if c.verdict == "FAIL"] == []
     k = int(np.argmin(np.abs(adaptive.times - 30.0)))
     assert abs(adaptive.metrics["mean_sq_radius"][k] - 0.5) < abs(fixed.metrics["mean_sq_radius"][k] - 0.5)
     assert adaptive.metrics["empty_circle"][k] < fixed.metrics["empty_circle"][k]

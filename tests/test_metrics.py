@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from test_coverage import R, band, lattice_fill, rim_lined_band, rim_ring, sunflower
+from test_coverage import R, band, lattice_fill, rim_lined_band, rim_ring, sunflower, uniform_disc
 
 from swarm_mj import regions
 from swarm_mj.config import load_scenario
@@ -89,20 +89,23 @@ def test_mean_sq_radius_reports_the_formation_farthest_from_an_even_fill():
 
 
 def test_density_checks_fail_for_a_compressed_group():
-    """Merging's end checks: B packed at twice A's density in one formation fails the ratio."""
-    a = lattice_fill(lambda q: np.hypot(*q.T) <= 11.18, 100)
-    spacing = np.median(np.sort(np.hypot(*(a[:, None] - a[None]).transpose(2, 0, 1)), axis=1)[:, 1])
-    b = lattice_fill(lambda q: np.hypot(*q.T) <= 2.5 * spacing / np.sqrt(2.0), 20, extent=8.0)
-    keep = np.hypot(*a.T) > 2.5 * spacing / np.sqrt(2.0) + 0.6 * spacing
-    p = np.concatenate([b, a[keep]])
-    groups = np.r_[np.ones(len(b), np.int64), np.zeros(int(keep.sum()), np.int64)]
-    values = coverage([Formation(np.arange(len(p)), regions.circle(11.18), np.zeros(2), groups)], p)
+    """Merging's end checks: B's 20 robots packed at twice the density of A's 80 in one formation
+    fail the ratio; the same robots spread alike pass it."""
+    merged = regions.circle(5.0 * np.sqrt(5.0))
+    inner = np.sqrt(20 / 100 / 2) * merged.a  # B's disc: a tenth of the area for a fifth of the robots
+    pool = uniform_disc(4000, merged.a, 1)
+    b = pool[np.hypot(*pool.T) <= inner][:20]
+    a = pool[np.hypot(*pool.T) > inner][:80]
+    p = np.concatenate([b, a])
+    groups = np.r_[np.ones(20, np.int64), np.zeros(80, np.int64)]
     texts = [x for x in checks_at("merging", -1) if "density_ratio" in x]
     assert len(texts) == 2
-    assert failed(values, texts) == ["density_ratio <= 1.2 at end"]
-    even = coverage([Formation(np.arange(len(a)), regions.circle(11.18), np.zeros(2),
-                               (np.arange(len(a)) % 5 == 0).astype(np.int64))], a)
-    assert failed(even, texts) == []
+    compressed = coverage([Formation(np.arange(100), merged, np.zeros(2), groups)], p)
+    assert failed(compressed, texts) == ["density_ratio <= 1.2 at end"]
+    even = sunflower(100, merged.a)
+    every_fifth = (np.arange(100) % 5 == 0).astype(np.int64)
+    alike = coverage([Formation(np.arange(100), merged, np.zeros(2), every_fifth)], even)
+    assert failed(alike, texts) == []
 
 
 def test_merge_density_change_check_fails_when_the_merged_swarm_is_compressed():

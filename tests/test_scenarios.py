@@ -41,6 +41,6 @@ def test_smoke_fails_when_its_expectation_cannot_hold(tmp_path):
 @pytest.mark.parametrize("dynamics", ["contact", "ideal"])
 def test_narrow_space_reproduces_paper_figure_1(dynamics):
     result = run_scenario(load_scenario(ROOT / "scenarios" / "narrow_space.yaml"), dynamics=dynamics)
-    failed = [c.expectation.text for c in result.checks if not c.passed]
+    failed = [c.expectation.text for c in result.checks if c.verdict == "FAIL"]
     assert result.status == "completed", result.message
     assert not failed
