@@ -231,8 +231,11 @@ def test_merging_reproduces_paper_figure_3(dynamics):
 def test_robot_loss_survivors_refill_the_circle_better_than_with_a_fixed_range(dynamics, mode):
     path = ROOT / "scenarios" / "robot_loss.yaml"
     adaptive = run_scenario(load_scenario(path, {"events.0.fail.mode": mode}), dynamics=dynamics)
-    fixed = run_scenario(load_scenario(path, {"events.0.fail.mode": mode, "controller.range_mode": "fixed"}),
-                         dynamics=dynamics)
+    # the fixed range at the one law's 2 m/s shape bound diverges at 0.84 s (seed 0: an isolated
+    # robot coming in diagonally meets the paper's f_i runaway); it is compared at 1.5 m/s
+    fixed = run_scenario(load_scenario(path, {"events.0.fail.mode": mode, "controller.range_mode": "fixed",
+                                              "controller.shape_speed_max": "1.5"}), dynamics=dynamics)
+    assert fixed.status == "completed", fixed.message
     assert adaptive.status == "completed", adaptive.message
     # the scenario's own checks at t = 30 s: >= 95% inside, mean rho^2 in 0.42-0.58, rim share
     # <= 0.30, largest contained empty circle <= 1.8 spacings, empty area <= 0.05; and no survivor
