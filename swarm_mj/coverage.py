@@ -7,16 +7,17 @@ one formation: call it once per formation (a group, or groups merged into one re
 Reference values for N = 100 in a circle of radius 10 m (hexagonal spacing 1.90 m), from the fills
 built independently in ``tests/test_coverage.py``:
 
-=============================  ========  =========  =============  ==============  ================
-fill                           mean rho2  rim share  empty circle   empty area      kNN density /
-                                                      / spacing      share           nominal
-=============================  ========  =========  =============  ==============  ================
-hexagonal lattice (clipped)    0.50      0.16       1.15           0               about 1.65
-sunflower                      0.50      0.19       1.4            0               about 1.5
-uniform random                 0.50      0.19       about 2.5      about 0.03
-ring on the rim (rho = 0.97)   0.94      1.00       about 10       about 0.5
-band abs(y) <= 5.1 m           0.52-0.57 0.3-0.4    about 5        about 0.3
-=============================  ========  =========  =============  ==============  ================
+=============================  =========  =========  ============  ==========  =================
+fill                           mean rho2  rim share  empty circle  empty area  kNN density /
+                                                     / spacing     share       nominal
+=============================  =========  =========  ============  ==========  =================
+hexagonal lattice (clipped)    0.50       0.16-0.25  1.14          0           1.65 (interior)
+sunflower                      0.50       0.19       1.37          0           about 1
+uniform random                 0.50       0.19       2.0-3.2       0.02-0.06   about 1
+ring on the rim (rho = 0.97)   0.94       1.00       10            0.6
+band abs(y) <= 5.1 m, even     0.39       0.12       2.8           0.20
+the same band, rim-lined       0.54       0.24       3.5           0.31
+=============================  =========  =========  ============  ==========  =================
 
 The bounds the paper's scenarios check (inside the region >= 0.95, mean rho^2 in [0.42, 0.58],
 rim share <= 0.30, empty circle <= 1.8 spacings, empty area <= 0.05) pass the lattice and the

@@ -16,6 +16,7 @@ from swarm_mj import coverage as cv
 from swarm_mj import regions
 from swarm_mj.config import Scenario
 from swarm_mj.controller import ControllerParams, ControlOutput
+from swarm_mj.expectations import parse_expectation
 from swarm_mj.neighbors import neighbor_pairs
 from swarm_mj.plant import Plant
 from swarm_mj.walls import inside_walls, wall_bounds
@@ -117,8 +118,6 @@ class MetricSampler:
         self.plant = plant
         self.group = group
         self._wall_lo, self._wall_hi = wall_bounds(scenario.walls)  # (W, 2) each
-        from swarm_mj.expectations import parse_expectation
-
         checked = {parse_expectation(e).metric for e in scenario.expect}
         self.coverage_every = (COVERAGE_EVERY_CHECKED if checked.intersection(COVERAGE_METRICS)
                                else COVERAGE_EVERY)
