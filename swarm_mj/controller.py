@@ -146,7 +146,9 @@ class ControllerParams:
             ``c_i`` growing like d_i^3, the jump at d_i is large, and robots crossing it kept the
             adaptive-range swarm moving (README: "Loss of robots").
         apf_speed_gain: T_c of ``apf_mode="velocity"``: v_ic = T_c (-k_q grad Psi_i), s.
-        apf_speed_max: Bound on |v_ic|, m/s.
+        apf_speed_max: Bound on |v_ic|, m/s. 1.5 (1 before issue #12): the swarm spreads back
+            into the circle faster after the ellipse, and robots coming in meet no closer than
+            0.74 m instead of 0.30 m (narrow_space, seeds 20-29; README "One law").
         shape_accel_max: Bound on |k_g grad G_i| in ``"force"`` mode, m/s^2; ``inf`` applies
             eq. (7) unbounded.
         objective_scale: Scaling of the shape objective functions (see :mod:`swarm_mj.regions`).
@@ -183,7 +185,7 @@ class ControllerParams:
     apf_mode: ApfMode = "velocity"
     apf_taper: float = 0.0
     apf_speed_gain: float = 0.3
-    apf_speed_max: float = 1.0
+    apf_speed_max: float = 1.5
     shape_accel_max: float = 4.0
     objective_scale: regions.ObjectiveScale = "paper"
     min_distance: float = 0.05
