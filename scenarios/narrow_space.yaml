@@ -25,21 +25,31 @@ walls:
   # front reaches the walls, and its rear (p_r - 18 m) leaves them at t = 25.2 s.
   - {center: [103.0, 13.5], size: [10.0, 13.0]}
   - {center: [103.0, -13.5], size: [10.0, 13.0]}
-controller:
-  # A shorter detection range than the default 1.5 m: the swarm is then less compressed against the
-  # region's boundary, so the adaptive law absorbs less APF pressure and its estimate of f_i improves
-  # over the run (README: "The adaptive network is needed"); the minimum spacing stays above 0.49 m.
-  detection_range: 1.0  # m
-  apf_c: 2.0            # m^4/s^2
 simulation:
   timestep: 0.002       # s
   control_period: 0.01  # s
   duration: 31.0        # s
 figure_times: [0.0, 10.0, 20.0, 30.0]  # the paper's Figure 1 (a)-(d)
+# The paper's Figure 1 (b)-(d): a filled circle, ellipse and circle (bounds: README "Coverage")
 expect:
   - inside_fraction >= 0.95 at t=10
+  - mean_sq_radius >= 0.42 at t=10
+  - mean_sq_radius <= 0.58 at t=10
+  - rim_share <= 0.30 at t=10
+  - empty_circle <= 1.8 at t=10
+  - empty_area <= 0.05 at t=10
   - inside_fraction >= 0.95 at t=20
+  - mean_sq_radius >= 0.42 at t=20
+  - mean_sq_radius <= 0.58 at t=20
+  - rim_share <= 0.30 at t=20
+  - empty_circle <= 1.8 at t=20
+  - empty_area <= 0.05 at t=20
   - inside_fraction >= 0.95 at t=30
+  - mean_sq_radius >= 0.42 at t=30
+  - mean_sq_radius <= 0.58 at t=30
+  - rim_share <= 0.30 at t=30
+  - empty_circle <= 1.8 at t=30
+  - empty_area <= 0.05 at t=30
   - robot_wall_contacts == 0 always
   - wall_penetrations == 0 always
   - robot_robot_contacts == 0 after t=5

@@ -427,6 +427,7 @@ BOUNDS: dict[type, dict[str, Bound]] = {
         "apf_taper": Bound(0, 1, hi_open=True, allowed="in [0, 1) (a fraction of the detection range)"),
         "apf_speed_gain": Bound(0, 1e6, lo_open=True, unit=" s"),
         "apf_speed_max": Bound(0, 1e6, lo_open=True, unit=" m/s"),
+        "boundary_image_factor": Bound(0, 100, lo_open=True),  # image distance / gap (2: the mirror image)
         "shape_accel_max": Bound(0, 1e6, lo_open=True, inf_ok=True, unit=" m/s^2"),
         "min_distance": Bound(1e-6, LENGTH, unit=" m"),
         "rbf_neighbor_levels": _SPEED,
@@ -640,7 +641,7 @@ def estimate_memory(s: Scenario) -> dict[str, float]:
     what runs measured (tests/test_hostile.py checks both sides; the README has the figures).
 
     - Recorded samples: every control step keeps positions, velocities, ranges and flags of every
-      robot and about 25 metrics, first in lists, then as arrays: 100 bytes per robot and 4 kB per
+      robot and about 26 metrics, first in lists, then as arrays: 100 bytes per robot and 5 kB per
       sample.
     - RBF network: weights (N, n, 2) and features (N, n) with their temporaries: 48 bytes per robot
       and centre.
@@ -658,7 +659,7 @@ def estimate_memory(s: Scenario) -> dict[str, float]:
     per_robot = math.pi * reach**2 / (2.0 * math.sqrt(3.0) * s.robots.radius**2)
     pairs = n * min(n, per_robot)
     return {
-        "recorded samples": samples * (100.0 * n + 400.0 * groups + 4000.0),
+        "recorded samples": samples * (100.0 * n + 400.0 * groups + 5000.0),
         "RBF network": 48.0 * n * centres + 200.0 * centres,
         "model": 20e3 * (n + len(s.walls)),
         "neighbour pairs": 100.0 * pairs,

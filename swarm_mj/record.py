@@ -94,12 +94,15 @@ FOLLOW_MARGIN = 1.3  # the following view spans this many times the region's lar
 # flatten the rest. The viewer still holds every sample (scroll or double-click to see them).
 Y_RANGE_AFTER = 1.0
 
-# The metric plots: (title, metrics), one plot per kind and unit; merge_time (a single instant) is in
-# the run's text instead.
+# The metric plots: (title, metrics), one plot per kind and unit; merge_time and merge_sensed_time
+# (single instants) are in the run's text instead.
+SINGLE_INSTANTS = frozenset({"merge_time", "merge_sensed_time"})
 METRIC_VIEWS: tuple[tuple[str, tuple[str, ...]], ...] = (
-    ("formation (fractions)", ("inside_fraction", "saturated_fraction", "mean_sq_radius")),
-    ("coverage: largest gap (spacings)", ("largest_gap", "density_change")),
-    ("density (robots/m²)", ("density",)),
+    ("formation (fractions)", ("inside_fraction", "saturated_fraction", "mean_sq_radius", "rim_share",
+                               "empty_area")),
+    ("coverage: largest empty circle (spacings)", ("empty_circle",)),
+    ("density (robots/m²)", ("density", "local_density")),
+    ("density ratios", ("density_ratio", "merge_density_change")),
     ("distances (m)", ("min_distance", "max_violation", "mean_range")),
     ("velocity errors (m/s)", ("mean_speed_error", "consensus_error")),
     ("estimation errors (m/s²)", ("estimation_error", "estimation_error_isolated")),
@@ -112,7 +115,7 @@ METRIC_VIEWS: tuple[tuple[str, tuple[str, ...]], ...] = (
 # while robots approach, and its interesting part is its fall to 0.5 (an even fill).
 FRACTION_VIEWS = frozenset({"formation (fractions)"})
 FRACTION_TOP = 1.2
-GRID_COLUMNS = 5  # the metric plots in two rows under the world
+GRID_COLUMNS = 6  # the 11 metric plots in two rows under the world
 # Line colours by position within a plot (a plot's series never share one): Okabe-Ito, which stays
 # distinct for colour-blind readers and on a dark background.
 SERIES_RGB = ((86, 180, 233), (230, 159, 0), (0, 158, 115), (240, 228, 66), (204, 121, 167),
@@ -222,7 +225,7 @@ def world_bounds(results: list[RunResult]) -> tuple[tuple[float, float], tuple[f
 
 def y_range(results: list[RunResult], title: str, names: tuple[str, ...]) -> tuple[float, float] | None:
     """The y range of one metric plot: its finite values after :data:`Y_RANGE_AFTER`, padded, from 0
-    (or below, for density_change); the fractions on a fixed range; None without data."""
+    (or below, for merge_density_change); the fractions on a fixed range; None without data."""
     values = []
     for result in results:
         t = np.asarray(result.times, dtype=np.float64)

@@ -11,6 +11,8 @@ from swarm_mj import controller as ctl
 from swarm_mj import regions
 
 PARAMS = ctl.ControllerParams()
+# eq. (9)-(15) as written: one fixed detection range, the APF as a force
+LITERAL = ctl.ControllerParams(range_mode="fixed", apf_mode="force")
 CIRCLE = regions.circle(5.0)
 
 
@@ -62,14 +64,14 @@ def test_velocity_mode_is_eq_20_inside_the_region():
 
 
 def test_apf_repels_symmetrically_within_detection_range_only():
-    d = PARAMS.detection_range
-    near = _step(PARAMS, _obs([[0.0, 0.0], [0.8 * d, 0.0]], [[0.0, 0.0], [0.0, 0.0]]))[0]
+    d = LITERAL.detection_range
+    near = _step(LITERAL, _obs([[0.0, 0.0], [0.8 * d, 0.0]], [[0.0, 0.0], [0.0, 0.0]]))[0]
     assert near.u[0, 0] < 0 < near.u[1, 0]
     np.testing.assert_allclose(near.u.sum(axis=0), 0.0, atol=1e-12)  # equal and opposite
     # eq. (9)-(12): |u| = 2 k_q c / r^3
     r = 0.8 * d
-    assert np.isclose(abs(near.u[1, 0]), 2 * PARAMS.k_q * PARAMS.apf_c / r**3)
-    apart = _step(PARAMS, _obs([[0.0, 0.0], [1.01 * d, 0.0]], [[0.0, 0.0], [0.0, 0.0]]))[0]
+    assert np.isclose(abs(near.u[1, 0]), 2 * LITERAL.k_q * LITERAL.apf_c / r**3)
+    apart = _step(LITERAL, _obs([[0.0, 0.0], [1.01 * d, 0.0]], [[0.0, 0.0], [0.0, 0.0]]))[0]
     np.testing.assert_array_equal(apart.u, 0.0)
 
 
@@ -77,12 +79,12 @@ def test_velocity_consensus_error_matches_eq_13_to_15():
     p = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [3.0, 3.0]]  # all inside the circle
     v = [[1.0, 0.0], [0.0, 2.0], [-1.0, 0.5], [3.0, 3.0]]
     v_r = np.array([0.5, 0.5])
-    out, _ = _step(PARAMS, _obs(p, v, v_r=v_r))
+    out, _ = _step(LITERAL, _obs(p, v, v_r=v_r))
     va = np.asarray(v)
     expected = np.zeros((4, 2))
     neighbours = {0: [1, 2], 1: [0, 2], 2: [0, 1], 3: []}  # 1-2 are 1.41 m apart, within 1.5 m
     for i, js in neighbours.items():
-        expected[i] = sum((va[i] - va[j] for j in js), np.zeros(2)) + PARAMS.beta * (va[i] - v_r)
+        expected[i] = sum((va[i] - va[j] for j in js), np.zeros(2)) + LITERAL.beta * (va[i] - v_r)
     np.testing.assert_allclose(out.e_s, expected)
     assert out.degree.tolist() == [2, 2, 2, 0]
 
@@ -205,8 +207,8 @@ def test_velocity_apf_never_holds_a_robot_outside_its_region():
 
 
 def test_apf_taper_fades_the_push_to_zero_at_the_range_and_leaves_the_near_field():
-    tapered = replace(PARAMS, apf_taper=0.2, network=False)
-    d = PARAMS.detection_range
+    tapered = replace(LITERAL, apf_taper=0.2, network=False)
+    d = LITERAL.detection_range
     r = np.array([0.5 * d, 0.8 * d, 0.9 * d, 0.999 * d, d])
     f = ctl.range_taper(tapered, r, d)
     np.testing.assert_array_equal(f[:2], 1.0)  # inside (1 - 0.2) d: eq. (9) unchanged
@@ -214,13 +216,13 @@ def test_apf_taper_fades_the_push_to_zero_at_the_range_and_leaves_the_near_field
     # smoothstep(x) = 3x^2 - 2x^3 of x = (d - r) / (0.2 d): x = 1/2 at 0.9 d, 1/200 at 0.999 d
     assert f[2] == pytest.approx(0.5, rel=1e-12)
     assert f[3] == pytest.approx(3 / 200**2 - 2 / 200**3, rel=1e-9)
-    untapered = ctl.range_taper(PARAMS, r, d)
+    untapered = ctl.range_taper(LITERAL, r, d)
     assert untapered.shape == r.shape
     np.testing.assert_array_equal(untapered, 1.0)  # apf_taper = 0: eq. (9)
     np.testing.assert_array_equal(ctl.range_taper(tapered, np.array([1.2 * d, 3 * d]), d), 0.0)  # beyond d
     # a pair at 0.9 d: the push is eq. (12)'s, times the factor
     p = [[0.0, 0.0], [0.9 * d, 0.0]]
-    plain, _ = _step(replace(PARAMS, network=False), _obs(p, np.zeros((2, 2))))
+    plain, _ = _step(replace(LITERAL, network=False), _obs(p, np.zeros((2, 2))))
     faded, _ = _step(tapered, _obs(p, np.zeros((2, 2))))
     np.testing.assert_allclose(faded.u, plain.u * f[2], rtol=1e-12)
 
@@ -301,7 +303,7 @@ def test_weights_stay_below_a_bound_set_by_the_inputs_alone():
     # Ten robots 4 m apart (no neighbours: d_i = 0, e_iv = 0), inside the region, v_r = 0: e_is =
     # beta v_i, and with 0 < phi_k <= 1 eq. (21) keeps |Phi_kj| <= beta^2 max|v_j| / k_F. The velocities
     # are all positive, so without the leakage the weights would grow without bound.
-    params = replace(PARAMS, detection_range=1.5)
+    params = replace(LITERAL, detection_range=1.5)  # a fixed range: 4 m apart senses no one
     rng = np.random.default_rng(6)
     p = np.stack([np.arange(10) * 4.0 - 18.0, np.zeros(10)], axis=1)
     region = regions.circle(30.0)
@@ -320,7 +322,10 @@ def test_weights_stay_below_a_bound_set_by_the_inputs_alone():
 # --- the adaptive detection range (§3.2, §4.2): per-robot ranges, directed sensing, c_i, images ---
 
 def _adaptive(**kw):
-    base = dict(range_mode="adaptive", network=False, boundary_images=False, apf_taper=0.0,
+    # the APF as a force and the image at twice the gap (boundary_image_factor 2): the forms the
+    # references below are written for; the defaults' velocity offset is tested on its own
+    base = dict(range_mode="adaptive", apf_mode="force", boundary_image_factor=2.0, network=False,
+                boundary_images=False, apf_taper=0.0,
                 apf_accel_max=1e6, apf_scales_with_range=True, detection_range=1.2, apf_c=2.0, k_q=1.5,
                 k_v=4.0, beta=0.8, range_time_constant=0.5)
     base.update(kw)
@@ -400,7 +405,7 @@ def test_boundary_images_of_an_ellipse_and_of_a_hole():
     # The image of robot i in a boundary is 2 gap away, gap its distance to that boundary along the
     # ray from the centre (exact on the axes); eq. (9)-(12): push 2 k_q c_i / r^3 along the boundary's
     # inward normal, sensed within d_i.
-    params = replace(PARAMS, k_q=1.5, apf_taper=0.0)
+    params = replace(PARAMS, k_q=1.5, apf_taper=0.0, boundary_image_factor=2.0)  # the mirror image
     k = lambda c, r: 2 * 1.5 * c / r**3  # noqa: E731
     ellipse = regions.ellipse(18.0, 5.0)
     rel = np.array([[17.0, 0.0], [0.0, -4.6], [0.0, 0.0], [18.0, 0.0], [16.0, 0.0]])
@@ -497,7 +502,7 @@ def test_unit_disc_points_fill_the_disc_evenly():
 def test_each_group_follows_its_own_region_and_reference():
     # Two groups far apart, each robot alone in range: a robot's law is its own group's eq. (14)-(15)
     # with its own p_r, v_r and region; a robot outside its region is pulled toward its own p_r.
-    params = replace(PARAMS, network=False, detection_range=1.5)
+    params = replace(LITERAL, network=False, detection_range=1.5)
     refs = np.array([[0.0, 0.0], [40.0, 10.0]])
     vels = np.array([[1.0, 0.0], [0.0, -2.0]])
     shapes = (regions.circle(5.0), regions.circle(2.0))
@@ -573,7 +578,7 @@ def test_velocity_apf_offset_by_hand():
 
 def test_apf_is_finite_for_coincident_robots_and_the_closest_distance_is_min_distance():
     # eq. (9) is singular at r = 0: below min_distance the magnitude 2 k_q c / r^4 uses min_distance
-    params = replace(PARAMS, network=False, min_distance=0.05, k_q=2.0, apf_c=4.0)
+    params = replace(LITERAL, network=False, min_distance=0.05, k_q=2.0, apf_c=4.0)
     p = np.array([[0.0, 0.0], [0.01, 0.0]])
     out, _ = _step(params, _obs(p, np.zeros((2, 2))))
     np.testing.assert_allclose(out.u[1], [2 * 2.0 * 4.0 * 0.01 / 0.05**4, 0.0], rtol=1e-12)

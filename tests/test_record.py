@@ -29,6 +29,7 @@ from swarm_mj.record import (
     REGION,
     ROBOTS,
     SCENARIO_TEXT,
+    SINGLE_INSTANTS,
     TIME_PANEL_HAS_PLAY_STATE,
     TIMELINE,
     VELOCITIES,
@@ -304,9 +305,13 @@ def test_blueprint_plots_metrics_by_kind_on_ranges_that_hold_them(rrd: Path, res
     assert len(plots) > 1
     plotted = [m.removeprefix("metrics/") for v in plots for m in v["contents"]]
     assert len(plotted) == len(set(plotted))  # each metric in one plot
-    assert set(plotted) == set(result.metrics) - {"merge_time"}  # a single instant, in the run's text
+    assert set(plotted) == set(result.metrics) - SINGLE_INSTANTS  # single instants: in the run's text
     after = result.times >= Y_RANGE_AFTER
     for view in plots:
+        names = [m.removeprefix("metrics/") for m in view["contents"]]
+        if "y_range" not in view:  # only a plot with no finite sample has no range of its own
+            assert all(not np.isfinite(result.metrics[n][after]).any() for n in names)
+            continue
         lo, hi = view["y_range"]
         assert lo < hi
         for name in (m.removeprefix("metrics/") for m in view["contents"]):

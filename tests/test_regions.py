@@ -204,17 +204,11 @@ def test_grid_points_are_the_square_lattice_points_in_the_region():
     assert regions.grid_points(regions.ellipse(3.0, 1.0), 1.0).shape == (9, 2)  # -3..3 on y = 0, +-1 x 0
 
 
-def test_largest_empty_circle_of_an_empty_or_tiny_region_and_an_off_centre_robot():
-    ellipse = regions.ellipse(6.0, 2.0)
-    assert regions.largest_empty_circle(ellipse, np.zeros((0, 2)), 0.1) == 12.0  # no robot: 2 max(a, b)
-    # one robot 3 m from the centre of a 5 m disc: the farthest point of the disc is 8 m from it
-    d = regions.largest_empty_circle(regions.circle(5.0), np.array([[3.0, 0.0]]), 0.05)
-    assert 16.0 - 0.1 <= d <= 16.0
-    # a region so small that its grid holds one point, (0.1, 0.1): the answer is twice that point's
-    # distance to the robot
+def test_the_grid_of_a_tiny_region_and_the_spacing_of_one_robot():
+    # (the largest empty circle moved to swarm_mj.coverage, where tests/test_coverage.py holds it
+    # to reference fills; the grid and the spacing it builds on stay here)
     tiny = regions.circle(0.4)
     np.testing.assert_allclose(regions.grid_points(tiny, 0.5), [[0.1, 0.1]], atol=1e-12)
-    assert regions.largest_empty_circle(tiny, np.array([[0.1, 0.6]]), 0.5) == pytest.approx(1.0)
     assert regions.expected_spacing(np.sqrt(3) / 2 * 9.0, 1) == pytest.approx(3.0)  # one robot
 
 

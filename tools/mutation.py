@@ -35,6 +35,7 @@ MODULES: dict[str, list[str]] = {
     "expectations": ["tests/test_expectations.py", "tests/test_config.py"],
     "regions": ["tests/test_regions.py", "tests/test_properties.py", "tests/test_events.py"],
     "controller": ["tests/test_controller.py", "tests/test_properties.py", "tests/test_events.py"],
+    "coverage": ["tests/test_coverage.py"],
 }
 
 MUTMUT_SECTION = """
