@@ -2,7 +2,7 @@
 
 Usage::
 
-    nice -n 10 python tools/mutation.py                      # all four modules
+    nice -n 10 python tools/mutation.py                      # all five core modules
     nice -n 10 python tools/mutation.py plant expectations   # some of them
     python tools/mutation.py controller --workers 2 --workdir /tmp/mut
 
