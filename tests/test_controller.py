@@ -639,3 +639,20 @@ def test_the_pure_step_leaves_its_input_state_alone_when_robots_have_failed():
     _, new = ctl.step(PARAMS, state, obs, 0.01)
     np.testing.assert_array_equal(state.weights, w0)
     assert not np.array_equal(new.weights, w0)
+
+
+@pytest.mark.parametrize("params", [LITERAL, PARAMS], ids=["fixed range", "adaptive range"])
+def test_the_output_pairs_are_every_pair_a_robot_senses(params):
+    # ControlOutput.pairs (the metrics read min_distance from them) against a dense search: every
+    # pair within the range of at least one of its robots, each once, in global indices.
+    rng = np.random.default_rng(3)
+    p = rng.uniform(-3.0, 3.0, (30, 2))
+    active = np.ones(30, bool)
+    active[[4, 17]] = False  # failed robots are sensed by no one and take no part
+    out, _ = _step(replace(params, network=False), _obs(p, np.zeros((30, 2)), active=active))
+    ranges = out.ranges
+    d = np.linalg.norm(p[:, None] - p[None], axis=2)
+    live = np.flatnonzero(active)
+    want = {(i, j) for i in live for j in live if i < j and d[i, j] <= max(ranges[i], ranges[j])}
+    got = {tuple(sorted((int(i), int(j)))) for i, j in zip(*out.pairs, strict=True)}
+    assert got == want and len(got) == len(out.pairs[0]) > 0
