@@ -16,9 +16,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
-from swarm_mj.atomic import atomic_path, temporary_sibling
-
-__all__ = ["SavedRun", "load_run", "save_run", "temporary_sibling"]  # temporary_sibling: moved to atomic
+from swarm_mj.atomic import atomic_path
 
 if TYPE_CHECKING:
     from swarm_mj.sim import RunResult
