@@ -6,6 +6,7 @@ import warnings
 
 import numpy as np
 import pytest
+from references import lens_area
 
 from swarm_mj import coverage as cv
 from swarm_mj import regions
@@ -180,17 +181,6 @@ def test_knn_density_needs_more_than_k_robots():
 
 
 # --- each function held to a reference computed here, and at its boundaries -------------------
-
-
-def lens_area(r1: float, r2: float, d: float) -> float:
-    """Area of the intersection of two discs of radii r1, r2 whose centres are d apart, m^2."""
-    if d >= r1 + r2:
-        return 0.0
-    if d <= abs(r1 - r2):
-        return np.pi * min(r1, r2) ** 2
-    a1 = r1 * r1 * np.arccos((d * d + r1 * r1 - r2 * r2) / (2.0 * d * r1))
-    a2 = r2 * r2 * np.arccos((d * d + r2 * r2 - r1 * r1) / (2.0 * d * r2))
-    return a1 + a2 - 0.5 * np.sqrt((-d + r1 + r2) * (d + r1 - r2) * (d - r1 + r2) * (d + r1 + r2))
 
 
 def kth_distances(p: np.ndarray, k: int) -> np.ndarray:

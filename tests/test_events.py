@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from references import lens_area
 
 from swarm_mj import ScenarioError, load_scenario, parse_scenario, regions, run_scenario
 from swarm_mj import controller as ctl
@@ -179,17 +180,6 @@ def test_adaptive_range_targets_the_spacing_that_fills_the_region():
     assert 1.5 < np.median(thinned[interior[keep]]) / 1.5 < 2.0  # sqrt(3) = 1.73
 
 
-def _lens_area(r1, r2, d):
-    """Area of the intersection of two discs of radii r1, r2 whose centres are d apart (closed form)."""
-    if d >= r1 + r2:
-        return 0.0
-    if d <= abs(r1 - r2):
-        return math.pi * min(r1, r2) ** 2
-    a1 = r1 * r1 * math.acos((d * d + r1 * r1 - r2 * r2) / (2 * d * r1))
-    a2 = r2 * r2 * math.acos((d * d + r2 * r2 - r1 * r1) / (2 * d * r2))
-    return a1 + a2 - 0.5 * math.sqrt((-d + r1 + r2) * (d + r1 - r2) * (d - r1 + r2) * (d + r1 + r2))
-
-
 def test_adaptive_range_at_the_rim_uses_the_part_of_the_sensing_disc_inside_the_region():
     # A robot on the rim senses a disc of radius h that the region cuts nearly in half. Its density
     # estimate is n_i / A_i with A_i = |disc(p_i, h) & region| (the lens of two circles, here in closed
@@ -207,7 +197,7 @@ def test_adaptive_range_at_the_rim_uses_the_part_of_the_sensing_disc_inside_the_
     for i in rim:
         d = np.linalg.norm(p - p[i], axis=1)
         n_i = int(np.sum((d <= h) & (r <= grown)))
-        area = _lens_area(h, grown, float(r[i]))
+        area = lens_area(h, grown, float(r[i]))
         assert 0.3 * math.pi * h * h < area < 0.7 * math.pi * h * h  # the disc is cut substantially
         expected = kappa * math.sqrt(2 * area / (math.sqrt(3) * n_i))
         # the area is estimated from 256 points of the disc: within 3%
