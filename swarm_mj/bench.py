@@ -2,7 +2,7 @@
 
 For each robot count the benchmark builds a scaled copy of the narrow-space start (the same density:
 start area and circle scaled by sqrt(N / 100); no walls) and runs it for ``warmup + seconds``. The
-first ``warmup`` seconds are not timed (compiling, caches, the robots' first approach and contacts);
+first ``warmup`` seconds are not timed (compiling, caches, the robots' start at up to 4 m/s);
 over the rest it measures, per physics step, in CPU time of this one process:
 
 - ``floor``: a bare ``mj_step`` on a copy of the loop's state, taken just before each of the
@@ -97,7 +97,7 @@ class FloorProbe:
         self.contacts += d.ncon
 
 
-def _measure(scenario: Scenario, warmup: float) -> tuple[dict[str, float], Any]:
+def _measure(scenario: Scenario, warmup: float) -> tuple[dict[str, Any], Any]:
     """One run of ``scenario`` with the floor probe; CPU seconds per physics step in the timed window."""
     sim = Simulation(scenario)
     probe = FloorProbe(sim.model, warmup)
@@ -118,7 +118,7 @@ def bench_size(n: int, seconds: float, repeats: int, warmup: float) -> dict[str,
     """Measure one robot count: per-step medians (CPU s) and ratios to the floor, over repeats.
 
     Each repeat is one run of ``warmup + seconds`` simulated seconds; the first ``warmup`` seconds
-    (compiling, caches, the robots' first approach and contacts) are not timed. The ratios are
+    (compiling, caches, the robots' start at up to 4 m/s) are not timed. The ratios are
     taken within each repeat, then the median over repeats is reported.
     """
     from swarm_mj.record import write_rrd

@@ -162,7 +162,7 @@ def _parser() -> argparse.ArgumentParser:
                        help=f"repeats per size, 1 to {MAX_REPEATS} (medians are reported)")
     bench.add_argument("--warmup", type=_bench_seconds, default=1.0,
                        help="simulated seconds run before the timed window, untimed (default 1.0: "
-                            "past the robots' first approach and contacts)")
+                            "past start-up and the robots' first second)")
     bench.add_argument("--out", type=Path, default=Path("bench.json"), metavar="FILE.json")
     bench.add_argument("--solvers", action="store_true",
                        help="instead: physics cost of CG and Newton in a jammed crowd (400 robots, "
