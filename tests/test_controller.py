@@ -467,10 +467,10 @@ def test_adaptive_range_targets_in_corner_cases():
     # outside, its disc reaching into the region, no robot of the region in range: the horizon
     np.testing.assert_allclose(targets([[13.0, 0.0]]), [4.0])
     # outside, one robot of the region within h: n = 1 over the sliver of its disc in the region
-    from test_events import _lens_area
+    from references import lens_area
 
     t = targets([[13.0, 0.0], [10.4, 0.0]])
-    area = _lens_area(4.0, 10.5, 13.0)  # the disc of radius h against the region grown by 5%
+    area = lens_area(4.0, 10.5, 13.0)  # the disc of radius h against the region grown by 5%
     assert t[0] == pytest.approx(np.sqrt(2 * area / np.sqrt(3)), rel=0.05)
     # the sliver 0.2 m deep (well under 1 m^2) still gives a target, not the horizon
     t = targets([[14.3, 0.0], [10.4, 0.0]])
