@@ -10,7 +10,8 @@ the rest it measures, per physics step, in CPU time of this one process:
 - ``loop``: the whole swarm_mj step loop (controller, plant forces, guard, metrics, physics), less
   the probe's own cost;
 - the loop's parts, timed inside the loop over the whole run (:attr:`swarm_mj.sim.RunResult.timings`);
-- ``record``: writing the run's ``.rrd``, per physics step of the run.
+- ``record``: writing the run's ``.rrd``, per physics step of the run, less the fixed part that a
+  file costs whatever its length (reported on its own, in ms per file; :func:`_record_costs`).
 
 Ratios to the floor are the headline: floor and loop are timed interleaved in one process, so load
 from other processes on a shared machine slows both alike. The real-time factor (simulated seconds
@@ -140,6 +141,30 @@ def _measure(scenario: Scenario, warmup: float) -> tuple[dict[str, Any], Any]:
             "message": result.message}, result
 
 
+def _record_costs(result: Any, steps: int) -> dict[str, float]:
+    """CPU seconds of writing ``result``'s ``.rrd``: per physics step of the run, and per file.
+
+    A file's cost is a fixed part (the stream, the viewer layout, the static entities, the metric
+    plots' styles: about 30 ms whatever the run's length) and a part per sample. The fixed part is
+    timed by writing only the first and the last sample (``record_every`` = the sample count); the
+    rest, charged per physics step, is what recording adds to the loop. A first, untimed write
+    starts rerun's recording machinery (imports, the first stream: about 0.3 s once a process).
+    """
+    from swarm_mj.record import write_rrd
+
+    samples = max(len(result.times), 1)
+    with tempfile.TemporaryDirectory() as tmp:
+        write_rrd(result, Path(tmp) / "warm.rrd", record_every=samples)
+        t0 = time.process_time()
+        write_rrd(result, Path(tmp) / "bench.rrd")
+        t1 = time.process_time()
+        write_rrd(result, Path(tmp) / "fixed.rrd", record_every=samples)
+        t2 = time.process_time()
+    whole, fixed = t1 - t0, t2 - t1
+    return {"record_file_s": whole, "record_fixed_s": fixed,
+            "record_s": max(whole - fixed, 0.0) / steps}
+
+
 def bench_size(n: int, seconds: float, repeats: int, warmup: float, packed: bool = False) -> dict[str, Any]:
     """Measure one robot count: per-step medians (CPU s) and ratios to the floor, over repeats.
 
@@ -147,8 +172,6 @@ def bench_size(n: int, seconds: float, repeats: int, warmup: float, packed: bool
     (compiling, caches, the robots' start at up to 4 m/s) are not timed. The ratios are
     taken within each repeat, then the median over repeats is reported.
     """
-    from swarm_mj.record import write_rrd
-
     scenario = scaled_scenario(n, warmup + seconds, packed=packed)
     t0 = time.perf_counter()
     Simulation(scenario)  # first build: compile (or load the cached model) and sample the start
@@ -157,11 +180,7 @@ def bench_size(n: int, seconds: float, repeats: int, warmup: float, packed: bool
     whole = round((warmup + seconds) / scenario.simulation.timestep)  # physics steps of one run
     for _ in range(repeats):
         row, result = _measure(scenario, warmup)
-        with tempfile.TemporaryDirectory() as tmp:
-            t1 = time.process_time()
-            write_rrd(result, Path(tmp) / "bench.rrd")
-            # Recording covers the whole run; charge it per physics step of the whole run.
-            row["record_s"] = (time.process_time() - t1) / whole
+        row.update(_record_costs(result, whole))
         rows.append(row)
         parts.append({k: v / whole for k, v in getattr(result, "timings", {}).items()})
 
@@ -182,6 +201,8 @@ def bench_size(n: int, seconds: float, repeats: int, warmup: float, packed: bool
         "floor_s": median("floor_s"),
         "loop_s": loop,
         "record_s": median("record_s"),
+        "record_fixed_s": median("record_fixed_s"),
+        "record_file_s": median("record_file_s"),
         "parts_s": {k: statistics.median(p[k] for p in parts) for k in parts[0]} if parts[0] else {},
         "contacts_per_step": median("contacts_per_step"),
         "loop_over_floor": ratio,
@@ -246,14 +267,16 @@ def run_bench(sizes: Sequence[int], seconds: float = 1.0, repeats: int = 3, warm
 
 def format_bench(doc: dict[str, Any]) -> str:
     header = ["robots", "contacts/step", "floor us/step", "loop us/step", "loop/floor", "real time x",
-              "+record/floor", "real time x", "record/loop", "parts over the whole run (us/step)"]
+              "+record/floor", "real time x", "record/loop", "record fixed ms",
+              "parts over the whole run (us/step)"]
     lines = []
     for r in doc["sizes"]:
         parts = ", ".join(f"{k} {v * 1e6:.0f}" for k, v in r["parts_s"].items())
         lines.append([str(r["robots"]), f"{r['contacts_per_step']:.1f}", f"{r['floor_s'] * 1e6:.0f}",
                       f"{r['loop_s'] * 1e6:.0f}", f"{r['loop_over_floor']:.2f}",
                       f"{r['real_time_factor']:.2f}", f"{r['loop_and_record_over_floor']:.2f}",
-                      f"{r['real_time_factor_with_record']:.2f}", f"{r['record_over_loop']:.1%}", parts])
+                      f"{r['real_time_factor_with_record']:.2f}", f"{r['record_over_loop']:.1%}",
+                      f"{r['record_fixed_s'] * 1e3:.0f}", parts])
     widths = [max(len(x[k]) for x in [header, *lines]) for k in range(len(header))]
     table = "\n".join("  ".join(c.ljust(w) for c, w in zip(row, widths, strict=True)).rstrip()
                       for row in [header, *lines])

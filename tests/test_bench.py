@@ -23,8 +23,11 @@ def test_bench_reports_ratios_to_the_floor(tmp_path):
     assert row["robots"] == 12 and row["steps"] == 25  # the timed window only, not the warm-up
     assert all(
         math.isfinite(row[k]) and row[k] > 0
-        for k in ("floor_s", "loop_s", "record_s", "loop_over_floor", "real_time_factor")
+        for k in ("floor_s", "loop_s", "record_fixed_s", "loop_over_floor", "real_time_factor")
     )
+    # what recording adds per step is what a file costs above its fixed part: 0 or more
+    assert math.isfinite(row["record_s"]) and row["record_s"] >= 0
+    assert row["record_file_s"] > 0
     assert row["loop_over_floor"] > 1  # the loop contains an mj_step of its own
     assert "12" in format_bench(doc)
     path = write_bench(doc, tmp_path / "b.json")
