@@ -289,6 +289,12 @@ class SimulationConfig:
         dynamics: ``contact`` (robot-robot and robot-wall contacts) or ``ideal`` (contacts off).
         solver: MuJoCo constraint solver.
         speed_limit: A robot faster than this is treated as a diverged run, m/s.
+        sample_period: Time between the samples a run keeps (positions, velocities, metrics,
+            recording frames), s: a whole multiple of control_period; None (the default) keeps
+            every control step. Contact counts and forces are still tallied every physics step
+            (a sample holds the largest count and the mean force since the one before), the guard
+            still runs every physics step; the metrics and the checks read the kept samples. A
+            10,000-robot run keeps 0.4 MB per sample, so long runs of large swarms need one.
     """
 
     timestep: float = 0.002
@@ -297,6 +303,19 @@ class SimulationConfig:
     dynamics: Dynamics = "contact"
     solver: Solver = "CG"
     speed_limit: float = 100.0
+    sample_period: float | None = None
+
+    @property
+    def samples_every(self) -> int:
+        """Control steps per kept sample (1 without a sample_period)."""
+        if self.sample_period is None:
+            return 1
+        return max(1, int(round(self.sample_period / self.control_period)))
+
+    @property
+    def kept_period(self) -> float:
+        """Time between kept samples, s."""
+        return self.control_period * self.samples_every
 
 
 @dataclass(frozen=True)
@@ -511,6 +530,7 @@ BOUNDS: dict[type, dict[str, Bound]] = {
         "control_period": Bound(1e-6, 1e3, unit=" s"),
         "duration": Bound(0, TIME, lo_open=True, unit=" s"),
         "speed_limit": Bound(0, 1e9, lo_open=True, unit=" m/s"),
+        "sample_period": Bound(1e-6, 1e3, unit=" s"),
     },
     GroupConfig: {
         "count": Bound(0, math.inf, lo_open=True, limit="robots"),
@@ -760,9 +780,9 @@ def estimate_memory(s: Scenario) -> dict[str, float]:
     """Bytes a run of the scenario needs at its peak, by part: an upper bound within about 2x of
     what runs measured (tests/test_hostile.py checks both sides; the README has the figures).
 
-    - Recorded samples: every control step keeps positions, velocities, ranges and flags of every
-      robot and about 26 metrics, first in lists, then as arrays: 100 bytes per robot and 5 kB per
-      sample.
+    - Recorded samples: every kept sample (every control step, or every ``sample_period``) keeps
+      positions, velocities, ranges and flags of every robot and about 26 metrics, first in lists,
+      then as arrays: 100 bytes per robot and 5 kB per sample.
     - RBF network: weights (N, n, 2) and features (N, n) with their temporaries: 48 bytes per robot
       and centre.
     - Model: MuJoCo's model and data, about 20 kB per robot.
@@ -774,7 +794,8 @@ def estimate_memory(s: Scenario) -> dict[str, float]:
     """
     n = s.robots.count
     sim, c = s.simulation, s.controller
-    samples = math.floor(sim.duration / sim.control_period) + 1
+    kept = sim.duration / sim.kept_period
+    samples = math.floor(kept + 1e-9) + 1 + (abs(kept - round(kept)) > 1e-6)  # and the last step's
     groups = max(1, len(s.groups))
     centres = len(c.rbf_neighbor_levels) ** 2 * len(c.rbf_tracking_levels) ** 2
     reach = max(c.detection_range, c.obstacle_range,
@@ -815,6 +836,13 @@ def _validate(s: Scenario, conv: _Converter) -> None:
              f"{sim.timestep!r} must not exceed control_period ({sim.control_period!r})")
     _require(abs(ratio - round(ratio)) < 1e-6, conv, ("simulation", "control_period"),
              f"{sim.control_period!r} must be a whole multiple of timestep ({sim.timestep!r})")
+    if sim.sample_period is not None:
+        every = sim.sample_period / sim.control_period
+        _require(sim.sample_period >= sim.control_period - 1e-12 and abs(every - round(every)) < 1e-6,
+                 conv, ("simulation", "sample_period"),
+                 f"{sim.sample_period!r} must be a whole multiple of control_period ({sim.control_period!r})")
+        _require(sim.sample_period <= sim.duration, conv, ("simulation", "sample_period"),
+                 f"{sim.sample_period!r} must not exceed duration ({sim.duration!r})")
     con = s.contact
     _require(con.solref[0] >= 2 * sim.timestep and con.solref[1] > 0, conv, ("contact", "solref"),
              f"{list(con.solref)!r} must be [timeconst >= 2 x timestep ({2 * sim.timestep:g} s), "

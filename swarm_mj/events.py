@@ -80,6 +80,10 @@ class Formations:
         self.groups = scenario.group_list()
         self.names = tuple(g.name for g in self.groups)
         self._schedules = [g.schedule() for g in self.groups]
+        # each group's p_r(0), v_r(0) and a_r as arrays, once (read every control step)
+        self._motion = [tuple(np.asarray(x, dtype=np.float64) for x in
+                              (g.reference.position, g.reference.velocity, g.reference.acceleration))
+                        for g in self.groups]
         self._merges = [
             _Merge(ev.merge, tuple(self.names.index(n) for n in ev.merge.groups))
             for ev in scenario.events if ev.merge is not None
@@ -87,8 +91,7 @@ class Formations:
 
     def own_reference(self, g: int, t: float) -> tuple[FloatArray, FloatArray]:
         """Group g's own p_r(t), v_r(t) of eq. (4), (2,) each."""
-        ref = self.groups[g].reference
-        p0, v0, a = (np.asarray(x, dtype=np.float64) for x in (ref.position, ref.velocity, ref.acceleration))
+        p0, v0, a = self._motion[g]
         return p0 + v0 * t + 0.5 * a * t * t, v0 + a * t
 
     @property

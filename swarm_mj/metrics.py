@@ -124,16 +124,17 @@ class MetricSampler:
         self._wall_lo, self._wall_hi = wall_bounds(scenario.walls)  # (W, 2) each
         self._pillars = np.array(scenario.pillars(), dtype=np.float64).reshape(-1, 3)  # (K, 3): x, y, R
         sim = scenario.simulation
-        every = int(round(sim.control_period / sim.timestep))  # physics steps per sample
-        self.coverage_every = max(1, int(round(COVERAGE_PERIOD / sim.control_period)))  # samples
-        self.merge_every = max(1, int(round(MERGE_BEFORE_PERIOD / sim.control_period)))
+        period = sim.kept_period  # s between kept samples
+        every = int(round(sim.control_period / sim.timestep)) * sim.samples_every  # physics steps
+        self.coverage_every = max(1, int(round(COVERAGE_PERIOD / period)))  # samples
+        self.merge_every = max(1, int(round(MERGE_BEFORE_PERIOD / period)))
         # The sample each "at t=T" check reads: the one nearest T (the earlier on a tie), with the
         # sample times the step loop writes, (k * every) * timestep.
         self.checkpoints: set[int] = set()
         for text in scenario.expect:
             exp = parse_expectation(text)
             if exp.mode == "at" and exp.time is not None and exp.metric in COVERAGE_METRICS:
-                near = int(exp.time / sim.control_period)
+                near = int(exp.time / period)
                 self.checkpoints.add(min((near, near + 1), key=lambda j: (
                     abs(j * every * sim.timestep - exp.time), j)))
         self._coverage: dict[str, float] = {}

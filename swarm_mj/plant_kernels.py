@@ -91,6 +91,18 @@ def speeds_within(qvel, limit):  # pragma: no cover - compiled; tested against t
 
 
 @njit(cache=True, nogil=True)
+def norms_within(v, limit):  # pragma: no cover - compiled; tested against the reference
+    """True when every robot's speed ||v_i|| (v: (N, 2), m/s) is at most ``limit``; False on NaN.
+    The step loop's per-control-step test of ``simulation.speed_limit`` (the per-physics-step
+    guard, :func:`speeds_within`, bounds components: it is the cheaper and looser test)."""
+    ok = True
+    limit_sq = limit * limit
+    for i in range(v.shape[0]):
+        ok &= v[i, 0] * v[i, 0] + v[i, 1] * v[i, 1] <= limit_sq
+    return ok
+
+
+@njit(cache=True, nogil=True)
 def tally_contacts(geom, efc_address, efc_force, geom_robot):  # pragma: no cover - compiled
     """Robot-robot contacts, other contacts (robot-wall) and their total normal force, N.
 
@@ -156,6 +168,7 @@ def warm_up() -> None:
     _write_forces(np.zeros(2), qvel, dof, 0.0, 1.0, 0, np.zeros(4), 0, one, one,
                   np.ones(1, dtype=bool), np.zeros(1, dtype=bool), one)
     speeds_within(qvel, 1.0)
+    norms_within(np.zeros((1, 2)), 1.0)
     geom = np.zeros((4, 2), dtype=np.int32)
     efc = np.zeros(4, dtype=np.int32)
     robot = np.zeros(1, dtype=np.int64)

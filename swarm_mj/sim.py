@@ -28,7 +28,7 @@ from swarm_mj.initial import sample_initial_state
 from swarm_mj.metrics import CONTACT_METRICS, MetricSampler
 from swarm_mj.model import ModelIndex, compiled_model, index_model
 from swarm_mj.plant import Plant
-from swarm_mj.plant_kernels import PlantKernel, speeds_within, tally_contacts, warm_up
+from swarm_mj.plant_kernels import PlantKernel, norms_within, speeds_within, tally_contacts, warm_up
 
 FloatArray = NDArray[np.float64]
 Status = Literal["completed", "diverged", "interrupted"]
@@ -45,11 +45,11 @@ _WARNINGS = (
 
 @dataclass
 class RunResult:
-    """Everything a run produced, sampled at every control step.
+    """Everything a run produced, sampled at every control step (or every ``simulation.sample_period``).
 
     Attributes:
         scenario: The scenario as run (with the seed and dynamics applied).
-        times: Sample times, (T,), s.
+        times: Sample times, (T,), s: every kept sample and the last control step.
         positions: (T, N, 2), m.
         velocities: (T, N, 2), m/s.
         ref_positions: Reference point p_r, (T, 2), m.
@@ -199,6 +199,8 @@ class Simulation:
         if sim.dynamics == "ideal":
             self.model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONTACT
         self.data = mujoco.MjData(self.model)
+        self._warning_counts = self.data.warning.number  # (mjNWARNING,), a view that MuJoCo updates
+        self._fatal_warnings = np.array([int(w) for w, _ in _WARNINGS])
         n = scenario.robots.count
         self.index: ModelIndex = index_model(self.model, n, len(scenario.walls))
         start = sample_initial_state(scenario)
@@ -292,6 +294,10 @@ class Simulation:
         robot_robot = int(np.count_nonzero(np.all(owner >= 0, axis=1)))
         return robot_robot, ncon - robot_robot
 
+    def _warned(self) -> bool:
+        """Whether MuJoCo raised one of the warnings that end a run (:data:`_WARNINGS`)."""
+        return bool(self._warning_counts[self._fatal_warnings].any())
+
     def _divergence(self, t: float, p: FloatArray, v: FloatArray) -> str:
         limit = self.scenario.simulation.speed_limit
         speed = np.linalg.norm(v, axis=1)
@@ -357,6 +363,8 @@ class Simulation:
         message = ""
         contacts = [0, 0]
         impulse = 0.0  # N s of normal contact force since the last sample
+        samples_every = sc.simulation.samples_every  # control steps per kept sample
+        sample_index = 0  # control step of the last kept sample
         clock = wallclock.perf_counter
         spent = {"control": 0.0, "metrics": 0.0, "plant": 0.0, "physics": 0.0}  # s, per part of the loop
         started = wallclock.perf_counter()
@@ -369,11 +377,17 @@ class Simulation:
                 t = k * dt
                 if k % self.control_every == 0:
                     tick = clock()
+                    control_index = k // self.control_every
+                    # a sample every samples_every control steps, and at the run's last control step
+                    keep = control_index % samples_every == 0 or k + self.control_every > n_steps
                     p, v = self.positions().copy(), self.velocities().copy()
-                    message = self._divergence(t, p, v)
-                    if message:
-                        status = "diverged"
-                        break
+                    # the speeds' norms (components and NaN are guarded every physics step, below),
+                    # MuJoCo's warnings and, at the start, the positions; the message only on a fault
+                    if k == 0 or not norms_within(v, speed_limit) or self._warned():
+                        message = self._divergence(t, p, v)
+                        if message:
+                            status = "diverged"
+                            break
                     self._fail_due(t)
                     self.formations.update(t)
                     p_refs, v_refs = self.formations.references(t)  # (G, 2) each
@@ -386,36 +400,39 @@ class Simulation:
                                               self.controller_name)
                     if not self.active.all():  # failed robots are not driven
                         forces = np.where(self.active[:, None], forces, 0.0)
-                    out = self._internals() if self._internals is not None else None
+                    d.ctrl[idx.ctrl] = forces
                     tock = clock()
                     spent["control"] += tock - tick
-                    mean_force = impulse / control_dt if k else 0.0  # N, over the last period
-                    sample = self.metrics.sample(
-                        t, out, group_shapes, p_refs, v_refs, p, v, self.active,
-                        self.formations.formation_of_group(), self.formations.merge_start,
-                        (contacts[0], contacts[1]), mean_force, last=k == n_steps, force=forces,
-                        sensed_pairs=sensed.neighbors)
-                    d.ctrl[idx.ctrl] = forces
-                    times.append(t)
-                    pos.append(p)
-                    vel.append(v)
-                    refs.append(p_refs)
-                    shapes.append([regions.parameters(sh) for sh in group_shapes])
-                    regions_seen.append(group_shapes)
-                    compound = compound or not all(regions.is_basic(sh) for sh in group_shapes)
-                    alive.append(self.active.copy())
-                    inert.append(self.inert.copy())
-                    ranges.append(out.ranges if out is not None and out.ranges is not None
-                                  else np.zeros(len(p)))
-                    for key, value in sample.items():
-                        series[key].append(value)
-                    contacts = [0, 0]
-                    impulse = 0.0
-                    now = wallclock.perf_counter()
-                    spent["metrics"] += now - tock
-                    if progress is not None and now - last_report >= progress_every:
-                        progress(t, sc.simulation.duration, sample)
-                        last_report = now
+                    if keep:
+                        out = self._internals() if self._internals is not None else None
+                        periods = control_index - sample_index  # control periods since the last sample
+                        mean_force = impulse / (control_dt * periods) if periods else 0.0  # N
+                        sample = self.metrics.sample(
+                            t, out, group_shapes, p_refs, v_refs, p, v, self.active,
+                            self.formations.formation_of_group(), self.formations.merge_start,
+                            (contacts[0], contacts[1]), mean_force, last=k + self.control_every > n_steps,
+                            force=forces, sensed_pairs=sensed.neighbors)
+                        times.append(t)
+                        pos.append(p)
+                        vel.append(v)
+                        refs.append(p_refs)
+                        shapes.append([regions.parameters(sh) for sh in group_shapes])
+                        regions_seen.append(group_shapes)
+                        compound = compound or not all(regions.is_basic(sh) for sh in group_shapes)
+                        alive.append(self.active.copy())
+                        inert.append(self.inert.copy())
+                        ranges.append(out.ranges if out is not None and out.ranges is not None
+                                      else np.zeros(len(p)))
+                        for key, value in sample.items():
+                            series[key].append(value)
+                        contacts = [0, 0]
+                        impulse = 0.0
+                        sample_index = control_index
+                        now = wallclock.perf_counter()
+                        spent["metrics"] += now - tock
+                        if progress is not None and now - last_report >= progress_every:
+                            progress(t, sc.simulation.duration, sample)
+                            last_report = now
                 if k == n_steps:
                     break
                 tick = clock()

@@ -193,3 +193,52 @@ def test_a_mujoco_fatal_error_ends_the_run_as_diverged(small, monkeypatch):
     assert result.status == "diverged" and "mj_stackAlloc" in result.message
     assert len(result.times) == 9 and np.all(np.isfinite(result.positions))
     assert not result.passed
+
+
+# --- a sample period longer than the control period ----------------------------------------------
+
+
+def test_a_sample_period_keeps_fewer_samples_of_the_same_run(head_on_text):
+    # The physics and the law do not change: the kept samples are the same run's states at those
+    # times; contacts are still tallied every physics step (the largest count and the mean force
+    # over each kept interval), so a coarse run sees every contact a fine one sees.
+    base = parse_scenario(head_on_text, "headon.yaml")
+    coarse_sc = parse_scenario(head_on_text, "headon.yaml", {"simulation.sample_period": "0.05"})
+    fine = Simulation(base, dynamics="contact").run()
+    coarse = Simulation(coarse_sc, dynamics="contact").run()
+    assert fine.status == coarse.status == "completed"
+    every = 5  # control steps per kept sample
+    n_fine = len(fine.times)
+    kept = list(range(0, n_fine, every)) + ([n_fine - 1] if (n_fine - 1) % every else [])
+    np.testing.assert_array_equal(coarse.times, fine.times[kept])
+    np.testing.assert_array_equal(coarse.positions, fine.positions[kept])
+    np.testing.assert_array_equal(coarse.velocities, fine.velocities[kept])
+    fc, cc = fine.metrics["robot_robot_contacts"], coarse.metrics["robot_robot_contacts"]
+    assert fc.max() >= 1  # the head-on pair does touch
+    ff, cf = fine.metrics["contact_force"], coarse.metrics["contact_force"]
+    for j in range(1, len(kept)):
+        window = slice(kept[j - 1] + 1, kept[j] + 1)  # the fine samples since the last kept one
+        assert cc[j] == fc[window].max()
+        assert cf[j] == pytest.approx(ff[window].mean(), rel=1e-9, abs=1e-12)
+    assert cc.max() == fc.max()
+
+
+@pytest.mark.parametrize(("value", "allowed"), [("0.015", "whole multiple of control_period"),
+                                                 ("0.005", "whole multiple of control_period"),
+                                                 ("100", "must not exceed duration")])
+def test_a_sample_period_that_does_not_fit_is_refused(small_text, value, allowed):
+    from swarm_mj.config import ScenarioError
+
+    with pytest.raises(ScenarioError) as err:
+        parse_scenario(small_text, "small.yaml", {"simulation.sample_period": value})
+    text = str(err.value)
+    assert "small.yaml" in text and "simulation.sample_period" in text and allowed in text
+    assert "\n" not in text
+
+
+def test_a_sample_period_divides_the_memory_of_the_kept_samples(small_text):
+    from swarm_mj.config import estimate_memory
+
+    every = estimate_memory(parse_scenario(small_text, "s.yaml"))["recorded samples"]
+    tenth = estimate_memory(parse_scenario(small_text, "s.yaml", {"simulation.sample_period": "0.1"}))
+    assert tenth["recorded samples"] < every / 9
