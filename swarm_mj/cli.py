@@ -404,6 +404,11 @@ def cmd_run(args: argparse.Namespace) -> int:
     if args.controller is not None:
         load_controller(args.controller)  # a bad spec is one line of bad input before any run
     if args.seeds:
+        for flag, path in (("--rrd", args.rrd), ("--figure", args.figure), ("--video", args.video),
+                           ("--save", args.save)):
+            if path is not None:  # refused, not silently dropped
+                raise ScenarioError(f"{flag}: writes one run's output, not with --seeds; run the seed "
+                                    "to look at with --seed")
         return _run_seeds(args, scenario)
     return _run_one(args, scenario)
 

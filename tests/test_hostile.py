@@ -267,6 +267,8 @@ BAD_COMMAND_LINES: list[tuple[str, str]] = [
     ("run smoke --duration 1e400", "--duration"),
     ("run smoke --duration abc", "--duration"),
     ("run smoke --seeds 0-3 --duration 1e9", "--duration"),
+    ("run smoke --seeds 0-1 --rrd {dir}/a.rrd", "--rrd"),  # one run's output: refused, not dropped
+    ("run smoke --seeds 0-1 --save {dir}/a.npz", "--save"),
     ("run smoke --record-every 0", "--record-every"),
     ("run smoke --record-every -3", "--record-every"),
     ("run smoke --record-every x", "--record-every"),
