@@ -36,6 +36,19 @@ DISTURBANCE_KERNELS: dict[str, tuple[int, tuple[str, ...]]] = {
 
 
 @njit(cache=True, nogil=True)
+def unknown_dynamics(f_model, f_c, vx, vy):  # pragma: no cover - compiled; tested against the reference
+    """f_i(v) of one robot, m/s^2 (:data:`swarm_mj.plant.DYNAMICS_MODELS`, as the switch values and
+    coefficients of :data:`DYNAMICS_KERNELS`); the metrics' kernel reads it too."""
+    if f_model == 0:  # paper_dynamics
+        # v_y^3 as two products: libm's pow costs 7x the whole rest of the loop here
+        # (185 against 25 us at 10,000 robots); it differs from numpy's by an ulp or two
+        return f_c[0] * (vx * vx) + f_c[1] * (vy * vy * vy), f_c[2] * vx + f_c[3] * (vx * vx) * (vy * vy)
+    if f_model == 1:  # linear_drag
+        return -f_c[0] * vx, -f_c[0] * vy
+    return 0.0, 0.0
+
+
+@njit(cache=True, nogil=True)
 def _write_forces(qfrc, qvel, dof, t, mass, f_model, f_c, w_model, w_c, tau, active, inert,
                   damping):  # pragma: no cover - compiled; tested against the reference
     """qfrc[dof[i]] = mass (f_i(v_i) + w_i(t)) for live robots, -mass damping_i v_i for inert ones,
@@ -57,17 +70,7 @@ def _write_forces(qfrc, qvel, dof, t, mass, f_model, f_c, w_model, w_c, tau, act
             ax = 0.0
             ay = 0.0
         else:
-            if f_model == 0:  # paper_dynamics
-                # v_y^3 as two products: libm's pow costs 7x the whole rest of the loop here
-                # (185 against 25 us at 10,000 robots); it differs from numpy's by an ulp or two
-                fx = f_c[0] * (vx * vx) + f_c[1] * (vy * vy * vy)
-                fy = f_c[2] * vx + f_c[3] * (vx * vx) * (vy * vy)
-            elif f_model == 1:  # linear_drag
-                fx = -f_c[0] * vx
-                fy = -f_c[0] * vy
-            else:
-                fx = 0.0
-                fy = 0.0
+            fx, fy = unknown_dynamics(f_model, f_c, vx, vy)
             if w_model == 0:
                 s = w_c[0] * tau[i]
                 ax = fx + s * wx
