@@ -15,11 +15,27 @@ from numpy.typing import NDArray
 
 from swarm_mj import coverage as cv
 from swarm_mj import regions
+from swarm_mj.compiled import _shape_row
 from swarm_mj.config import Scenario
 from swarm_mj.controller import ControllerParams, ControlOutput
 from swarm_mj.expectations import parse_expectation
+from swarm_mj.metric_kernels import (
+    F_MODEL,
+    FORCE_LIMIT,
+    HAVE_NORMS,
+    HAVE_OUT,
+    HAVE_RANGES,
+    MASS,
+    METRIC_RANGE,
+    RADIUS,
+    RESULT_NAMES,
+    TOLERANCE,
+    any_across,
+    per_sample,
+)
 from swarm_mj.neighbors import neighbor_pairs
 from swarm_mj.plant import Plant
+from swarm_mj.plant_kernels import DYNAMICS_KERNELS
 from swarm_mj.walls import inside_walls, wall_bounds
 
 FloatArray = NDArray[np.float64]
@@ -113,16 +129,41 @@ class MetricSampler:
         params: The controller's parameters (its detection range bounds the minimum-distance search).
         plant: The unknown dynamics, for the network's estimation error.
         group: Group of each robot, (N,).
+        compiled: Compute the per-sample metrics with :func:`swarm_mj.metric_kernels.per_sample`
+            where every region is basic (the numpy reference, :meth:`reference_values`, otherwise).
     """
 
     def __init__(self, scenario: Scenario, params: ControllerParams, plant: Plant,
-                 group: NDArray[np.int64]) -> None:
+                 group: NDArray[np.int64], compiled: bool = True) -> None:
         self.scenario = scenario
         self.params = params
         self.plant = plant
-        self.group = group
-        self._wall_lo, self._wall_hi = wall_bounds(scenario.walls)  # (W, 2) each
+        self.group = np.ascontiguousarray(group, dtype=np.int64)
+        self.compiled = compiled
+        robots = scenario.robots
+        # the minimum-distance search reaches the detection range, and at least two body widths
+        self.metric_range = max(params.detection_range, 4.0 * robots.radius)  # m
+        lo, hi = wall_bounds(scenario.walls)  # (W, 2) each
+        self._wall_lo, self._wall_hi = np.ascontiguousarray(lo), np.ascontiguousarray(hi)
         self._pillars = np.array(scenario.pillars(), dtype=np.float64).reshape(-1, 3)  # (K, 3): x, y, R
+        # the kernel's fixed inputs and reused buffers
+        self._f_kernel = DYNAMICS_KERNELS.get(plant.dynamics)
+        names = self._f_kernel[1] if self._f_kernel is not None else ()
+        self._f_c = np.array([float(plant.f_params[k]) for k in names] or [0.0])
+        fp = np.zeros(5)
+        fp[MASS], fp[FORCE_LIMIT], fp[RADIUS] = robots.mass, robots.force_limit, robots.radius
+        fp[METRIC_RANGE], fp[TOLERANCE] = self.metric_range, INSIDE_TOLERANCE
+        self._fp = fp
+        self._ip = np.zeros(4, dtype=np.int64)
+        self._ip[F_MODEL] = self._f_kernel[0] if self._f_kernel is not None else 0
+        self._none1, self._none2 = np.zeros(0), np.zeros((0, 2))
+        self._no_pairs = np.zeros(0, dtype=np.int64)
+        self._res = np.zeros(len(RESULT_NAMES))
+        self._rows_of: tuple[regions.Region, ...] | None = None
+        self._rows: tuple[FloatArray, FloatArray] | None = None
+        self._label_of: tuple[int, ...] | None = None
+        self._label = np.zeros(0, dtype=np.int64)
+        self._scratch: tuple[NDArray[np.generic], ...] | None = None
         sim = scenario.simulation
         every = int(round(sim.control_period / sim.timestep))  # physics steps per sample
         self.coverage_every = max(1, int(round(COVERAGE_PERIOD / sim.control_period)))  # samples
@@ -191,17 +232,101 @@ class MetricSampler:
             sensed_pairs: Returns the pairs the robots sense (for ``merge_sensed_time`` when ``out``
                 is None).
         """
+        if self._sensed_merge != self._sensed_merge and len(shapes) > 1:  # not yet sensed (NaN)
+            # merge start as the robots see it: a robot senses one of another group
+            pi, pj = out.pairs if out is not None else sensed_pairs() if sensed_pairs else ([], [])
+            if len(pi) and any_across(self.group, np.asarray(pi, dtype=np.int64),
+                                      np.asarray(pj, dtype=np.int64)):
+                self._sensed_merge = t
+        if force is None:
+            assert out is not None, "a sample without the law's internals needs the motor forces"
+            force = self.scenario.robots.mass * out.u  # asked of the motors, N
+        r = self.values(out, shapes, refs, v_refs, p, v, active, formation_label, force)
+
+        due = (self._samples % self.coverage_every == 0 or last or not self._coverage
+               or self._samples in self.checkpoints)
+        if merge_start is None and len(shapes) > 1:
+            due = due or self._samples % self.merge_every == 0  # keep the before-merge value fresh
+        if due:
+            self._coverage = self._evaluate_coverage(shapes, refs, p, active, formation_label, merge_start)
+        self._samples += 1
+        return {
+            "inside_fraction": r[0],
+            "max_violation": r[1],
+            "min_distance": r[2],
+            "control_effort": r[3],
+            "contact_force": float(contact_force),
+            "robot_robot_contacts": float(contacts[0]),
+            "robot_wall_contacts": float(contacts[1]),
+            "wall_penetrations": r[4],
+            "pillar_clearance": r[5],
+            "mean_speed_error": r[6],
+            "consensus_error": r[7],
+            "weight_norm": r[8],
+            "estimation_error": r[9],
+            "estimation_error_isolated": r[10],
+            "saturated_fraction": r[11],
+            "live_robots": r[12],
+            **self._coverage,
+            "density": r[13],
+            "merge_time": float("nan") if merge_start is None else merge_start,
+            "merge_sensed_time": self._sensed_merge,
+            "mean_range": r[14],
+        }
+
+    def _evaluate_coverage(self, shapes: tuple[regions.Region, ...], refs: FloatArray, p: FloatArray,
+                           active: NDArray[np.bool_], formation_label: tuple[int, ...],
+                           merge_start: float | None) -> dict[str, float]:
+        """The coverage metrics of the live robots' formations (one per region: a merged set of
+        groups counts once), with the density change since before the first merge."""
+        pl, gl = p[active], self.group[active]
+        label = np.asarray(formation_label)
+        formation_ids = (np.zeros(0, dtype=np.int64) if not len(gl)
+                         else label[:1] if len(shapes) == 1 else np.unique(label[gl]))
+        forms = []
+        for f in formation_ids:
+            members = np.flatnonzero(label[gl] == f)
+            forms.append(Formation(members, shapes[f], refs[f], gl[members]))
+        cov = coverage(forms, pl)
+        if merge_start is None:
+            self._density_before = cov["local_density"]
+            cov["merge_density_change"] = float("nan")
+        else:
+            cov["merge_density_change"] = cov["local_density"] / self._density_before - 1.0
+        return cov
+
+    def values(self, out: ControlOutput | None, shapes: tuple[regions.Region, ...], refs: FloatArray,
+               v_refs: FloatArray, p: FloatArray, v: FloatArray, active: NDArray[np.bool_],
+               formation_label: tuple[int, ...], force: FloatArray) -> list[float]:
+        """The metrics of :data:`swarm_mj.metric_kernels.RESULT_NAMES`, in that order: compiled
+        where :meth:`kernel_applies`, else :meth:`reference_values` (the arguments as
+        :meth:`sample` takes them; ``force`` given)."""
+        rows = self._kernel_rows(shapes) if self.compiled else None
+        if rows is None:
+            return self.reference_values(out, shapes, refs, v_refs, p, v, active, formation_label, force)
+        return self._kernel_values(out, rows, refs, v_refs, p, v, active, formation_label, force)
+
+    def kernel_applies(self, shapes: tuple[regions.Region, ...]) -> bool:
+        """Whether :meth:`values` takes the compiled path for these regions."""
+        return self.compiled and self._kernel_rows(shapes) is not None
+
+    def reference_values(self, out: ControlOutput | None, shapes: tuple[regions.Region, ...],
+                         refs: FloatArray, v_refs: FloatArray, p: FloatArray, v: FloatArray,
+                         active: NDArray[np.bool_], formation_label: tuple[int, ...],
+                         force: FloatArray) -> list[float]:
+        """The metrics of :data:`swarm_mj.metric_kernels.RESULT_NAMES`, in that order, in numpy:
+        the readable reference of the compiled kernel, and the path for compound regions (the
+        arguments as :meth:`sample` takes them; ``force`` given)."""
         live = active
         # Every robot alive (most samples of most runs): the arrays themselves, no masked copies.
         take = (lambda x: x) if live.all() else (lambda x: x[live])
         pl, vl, gl = take(p), take(v), take(self.group)
-        radius = self.scenario.robots.radius
-        metric_range = max(self.params.detection_range, 4.0 * radius)
+        metric_range = self.metric_range
         sensed = take(out.ranges) if out is not None and out.ranges is not None else np.zeros(0)
         if len(sensed) and float(sensed.min()) >= metric_range:
             # the controller's pairs hold every pair within metric_range (each robot senses at
             # least that far), so the minimum over them, capped at metric_range, is the same
-            i, j = out.pairs
+            i, j = out.pairs  # type: ignore[union-attr]
             q = p
         else:
             i, j = neighbor_pairs(pl, metric_range)
@@ -210,15 +335,10 @@ class MetricSampler:
         d = q[i] - q[j]  # (P, 2)
         closest = float(np.sqrt(np.min(d[:, 0] ** 2 + d[:, 1] ** 2))) if len(i) else metric_range
         min_distance = min(closest, metric_range)
-        if np.isnan(self._sensed_merge) and len(shapes) > 1:
-            # merge start as the robots see it: a robot senses one of another group
-            pi, pj = out.pairs if out is not None else sensed_pairs() if sensed_pairs else ([], [])
-            if len(pi) and np.any(self.group[pi] != self.group[pj]):
-                self._sensed_merge = t
         nan = float("nan")
         f_err = take(out.f_hat) - self.plant.f(vl) if out is not None else np.zeros((0, 2))
         robots = self.scenario.robots
-        force = robots.mass * take(out.u) if force is None else take(force)  # asked of the motors, N
+        force = take(force)  # asked of the motors, N
         applied = np.clip(force, -robots.force_limit, robots.force_limit) / robots.mass  # m/s^2
         inside = np.zeros(len(pl), dtype=bool)
         violation = np.zeros(len(pl))
@@ -236,50 +356,78 @@ class MetricSampler:
                          else label[:1] if one_group else np.unique(label[gl]))
         area = sum(shapes[f].area for f in formation_ids)
         density = float(np.count_nonzero(inside) / area) if area > 0 else float("nan")
-
-        due = (self._samples % self.coverage_every == 0 or last or not self._coverage
-               or self._samples in self.checkpoints)
-        if merge_start is None and len(shapes) > 1:
-            due = due or self._samples % self.merge_every == 0  # keep the before-merge value fresh
-        if due:
-            forms = []
-            for f in formation_ids:
-                members = np.flatnonzero(label[gl] == f)
-                forms.append(Formation(members, shapes[f], refs[f], gl[members]))
-            cov = coverage(forms, pl)
-            if merge_start is None:
-                self._density_before = cov["local_density"]
-                cov["merge_density_change"] = float("nan")
-            else:
-                cov["merge_density_change"] = cov["local_density"] / self._density_before - 1.0
-            self._coverage = cov
-        self._samples += 1
         n_live = len(pl)
         # np.mean's own reduction and division, without its Python-level checks
         mean = ((lambda x: float(np.add.reduce(x, dtype=np.float64) / n_live)) if n_live
                 else (lambda x: float("nan")))
-        return {
-            "inside_fraction": mean(inside),
-            "max_violation": float(np.max(violation)) if len(pl) else float("nan"),
-            "min_distance": min_distance,
-            "control_effort": mean(np.sum(applied**2, axis=1)) if len(applied) else 0.0,
-            "contact_force": float(contact_force),
-            "robot_robot_contacts": float(contacts[0]),
-            "robot_wall_contacts": float(contacts[1]),
-            "wall_penetrations": float(self.wall_penetrations(pl)),
-            "pillar_clearance": self.pillar_clearance(pl),
-            "mean_speed_error": mean(np.linalg.norm(vl - v_r, axis=1)),
-            "consensus_error": float(np.sqrt(mean(np.sum(take(out.e_s) ** 2, axis=1))))
-            if out is not None else nan,
-            "weight_norm": float(np.sqrt(np.sum(take(out.weight_norm_sq))))
+        return [
+            mean(inside),
+            float(np.max(violation)) if len(pl) else float("nan"),
+            min_distance,
+            mean(np.sum(applied**2, axis=1)) if len(applied) else 0.0,
+            float(self.wall_penetrations(pl)),
+            self.pillar_clearance(pl),
+            mean(np.linalg.norm(vl - v_r, axis=1)),
+            float(np.sqrt(mean(np.sum(take(out.e_s) ** 2, axis=1)))) if out is not None else nan,
+            float(np.sqrt(np.sum(take(out.weight_norm_sq))))
             if out is not None and out.weight_norm_sq is not None else nan,
-            "estimation_error": float(np.sqrt(mean(np.sum(f_err**2, axis=1)))) if out is not None else nan,
-            "estimation_error_isolated": _rms_norm(f_err[take(out.degree) == 0]) if out is not None else nan,
-            "saturated_fraction": mean(np.any(np.abs(force) >= robots.force_limit, axis=1)),
-            "live_robots": float(len(pl)),
-            **self._coverage,
-            "density": density,
-            "merge_time": float("nan") if merge_start is None else merge_start,
-            "merge_sensed_time": self._sensed_merge,
-            "mean_range": mean(take(out.ranges)) if out is not None and out.ranges is not None else nan,
-        }
+            float(np.sqrt(mean(np.sum(f_err**2, axis=1)))) if out is not None else nan,
+            _rms_norm(f_err[take(out.degree) == 0]) if out is not None else nan,
+            mean(np.any(np.abs(force) >= robots.force_limit, axis=1)),
+            float(len(pl)),
+            density,
+            mean(take(out.ranges)) if out is not None and out.ranges is not None else nan,
+        ]
+
+    def _kernel_rows(self, shapes: tuple[regions.Region, ...]) -> tuple[FloatArray, FloatArray] | None:
+        """The kernel's shape rows (G, 13) and areas (G,) of these regions, None when one is not
+        basic (or the plant's f has no kernel); kept while the regions stay the same."""
+        if shapes is self._rows_of or shapes == self._rows_of:
+            return self._rows
+        rows = None
+        if self._f_kernel is not None and all(regions.is_basic(sh) for sh in shapes):
+            scale = self.params.objective_scale
+            rows = (np.array([_shape_row(sh, scale) for sh in shapes], dtype=np.float64),  # type: ignore[arg-type]
+                    np.array([sh.area for sh in shapes], dtype=np.float64))
+        self._rows_of, self._rows = shapes, rows
+        return rows
+
+    def _kernel_values(self, out: ControlOutput | None, rows: tuple[FloatArray, FloatArray],
+                       refs: FloatArray, v_refs: FloatArray, p: FloatArray, v: FloatArray,
+                       active: NDArray[np.bool_], formation_label: tuple[int, ...],
+                       force: FloatArray) -> list[float]:
+        """:meth:`reference_values` through :func:`swarm_mj.metric_kernels.per_sample`."""
+        n = len(p)
+        ws = self._scratch
+        if ws is None or len(ws[0]) != n or len(ws[5]) != len(rows[1]):
+            cap = 4 * n + 64  # grid cells; more would only be empty
+            ws = self._scratch = (np.zeros((n, 2)), np.zeros(cap + 1, dtype=np.int64),
+                                  np.zeros(cap, dtype=np.int64), np.zeros(max(n, 1), dtype=np.int64),
+                                  np.zeros(5), np.zeros(len(rows[1]), dtype=np.bool_))
+        if formation_label != self._label_of:
+            self._label_of, self._label = formation_label, np.asarray(formation_label, dtype=np.int64)
+        ip = self._ip
+        f64 = np.float64
+        if out is not None:
+            ip[HAVE_OUT], ip[HAVE_RANGES] = 1, out.ranges is not None
+            ip[HAVE_NORMS] = out.weight_norm_sq is not None
+            e_s, f_hat = np.ascontiguousarray(out.e_s, f64), np.ascontiguousarray(out.f_hat, f64)
+            degree = np.ascontiguousarray(out.degree, f64)
+            ranges = self._none1 if out.ranges is None else np.ascontiguousarray(out.ranges, f64)
+            norms = (self._none1 if out.weight_norm_sq is None
+                     else np.ascontiguousarray(out.weight_norm_sq, f64))
+            pair_i = np.ascontiguousarray(out.pairs[0], np.int64)
+            pair_j = np.ascontiguousarray(out.pairs[1], np.int64)
+        else:
+            ip[HAVE_OUT] = ip[HAVE_RANGES] = ip[HAVE_NORMS] = 0
+            e_s = f_hat = self._none2
+            degree = ranges = norms = self._none1
+            pair_i = pair_j = self._no_pairs
+        res = self._res
+        per_sample(np.ascontiguousarray(p, f64), np.ascontiguousarray(v, f64),
+                   np.ascontiguousarray(active, np.bool_), self.group, rows[0],
+                   np.ascontiguousarray(refs, f64), np.ascontiguousarray(v_refs, f64), self._label,
+                   rows[1], np.ascontiguousarray(force, f64), e_s, f_hat, degree, ranges, norms,
+                   pair_i, pair_j, self._wall_lo, self._wall_hi, self._pillars, self._fp, ip,
+                   self._f_c, *ws, res)
+        return res.tolist()  # type: ignore[no-any-return]

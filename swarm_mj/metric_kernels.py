@@ -1,0 +1,206 @@
+"""The per-sample metrics of :mod:`swarm_mj.metrics`, compiled with numba: the same numbers in one pass.
+
+Pure numpy and numba; imports neither mujoco nor rerun. :meth:`swarm_mj.metrics.MetricSampler.sample`
+runs once per control step. Written with numpy it is dozens of small array calls (the region tests,
+masks, norms, ``np.unique``, the neighbour search for the minimum distance): about 375 us per sample
+at 100 robots, mostly call overhead, and at 10,000 robots the neighbour search's sorting and
+temporary arrays. This kernel computes every metric that is not a coverage metric, a contact count
+or a merge time in one loop over the robots plus a cell-grid search for the closest pair, with no
+allocation. It applies where every region is basic (:func:`swarm_mj.regions.is_basic`); the numpy
+code in :mod:`swarm_mj.metrics` stays the readable reference and runs for compound regions, and
+``tests/test_metric_kernels.py`` holds the two equal on samples captured from real runs.
+
+The region tests (``_inside``, ``_levels``, ``_frame``), the shape rows and the cell grid are
+:mod:`swarm_mj.compiled`'s and the plant's f(v) is :mod:`swarm_mj.plant_kernels`'; they are called,
+not copied. numba's cache keys a function on its own file only: after editing one of those helpers,
+touch this file (or clear ``__pycache__``) so that its cached machine code is rebuilt.
+
+Sums run robot by robot, numpy's pairwise: means agree with the reference to rounding (relative
+1e-15 at 100 robots, at most n eps in general); counts, maxima and minima agree exactly.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+from numpy.typing import NDArray
+
+from swarm_mj.compiled import SA_IN, SB_IN, SHOLE, SSIZE, _cell_span, _frame, _grid_build, _inside, _levels
+from swarm_mj.plant_kernels import unknown_dynamics
+
+FloatArray = NDArray[np.float64]
+IntArray = NDArray[np.int64]
+
+_JIT = {"cache": True, "nogil": True}
+
+# Slots of the scalar parameters (see MetricKernel) and of the result row.
+MASS, FORCE_LIMIT, RADIUS, METRIC_RANGE, TOLERANCE = range(5)
+HAVE_OUT, HAVE_RANGES, HAVE_NORMS, F_MODEL = range(4)
+RESULT_NAMES = ("inside_fraction", "max_violation", "min_distance", "control_effort", "wall_penetrations",
+                "pillar_clearance", "mean_speed_error", "consensus_error", "weight_norm", "estimation_error",
+                "estimation_error_isolated", "saturated_fraction", "live_robots", "density", "mean_range")
+
+
+@njit(**_JIT)
+def _violation(sh: FloatArray, x: float, y: float) -> float:
+    """regions.violation of one robot at rel = (x, y), m: the level outside times the local radius."""
+    rho_out, rho_in = _levels(sh, x, y)
+    qx, qy = _frame(sh, x, y)
+    dist = np.hypot(qx, qy)
+    theta_r = dist / max(rho_out, 1e-300) if rho_out > 1e-12 else sh[SSIZE]
+    out = max(0.0, rho_out - 1.0) * theta_r
+    if sh[SHOLE] != 0.0:
+        r_in = dist / max(rho_in, 1e-300) if rho_in > 1e-12 else min(sh[SA_IN], sh[SB_IN])
+        out = out + max(0.0, 1.0 - rho_in) * r_in
+    return out
+
+
+@njit(**_JIT)
+def _closest_pair(pa: FloatArray, na: int, cutoff: float, cs: IntArray, cursor: IntArray, order: IntArray,
+                  geom: FloatArray) -> float:
+    """Smallest squared distance between two of the first ``na`` points, m^2, or inf when no pair
+    lies within ``cutoff`` (pairs farther apart may or may not be seen: callers cap at cutoff)."""
+    _grid_build(pa, na, cutoff, cs, cursor, order, geom)
+    ny = int(geom[4])
+    best = np.inf
+    for a in range(na):
+        x, y = pa[a, 0], pa[a, 1]
+        cx_lo, cx_hi, cy_lo, cy_hi = _cell_span(x, y, geom)
+        for cx in range(cx_lo, cx_hi + 1):
+            for c in range(cx * ny + cy_lo, cx * ny + cy_hi + 1):
+                for k in range(cs[c], cs[c + 1]):
+                    b = order[k]
+                    if b > a:  # each pair once
+                        dx = x - pa[b, 0]
+                        dy = y - pa[b, 1]
+                        d2 = dx * dx + dy * dy
+                        if d2 < best:
+                            best = d2
+    return best
+
+
+@njit(**_JIT)
+def any_across(group: IntArray, pi: IntArray, pj: IntArray) -> bool:
+    """Whether a pair joins robots of two groups (``np.any(group[pi] != group[pj])``)."""
+    for k in range(len(pi)):
+        if group[pi[k]] != group[pj[k]]:
+            return True
+    return False
+
+
+@njit(**_JIT)
+def per_sample(p: FloatArray, v: FloatArray, active: NDArray[np.bool_], group: IntArray, shapes: FloatArray,
+               refs: FloatArray, v_refs: FloatArray, label: IntArray, areas: FloatArray, force: FloatArray,
+               e_s: FloatArray, f_hat: FloatArray, degree: FloatArray, ranges: FloatArray,
+               norms: FloatArray, pair_i: IntArray, pair_j: IntArray, wall_lo: FloatArray,
+               wall_hi: FloatArray, pillars: FloatArray, fp: FloatArray, ip: IntArray, f_c: FloatArray,
+               pa: FloatArray, cs: IntArray, cursor: IntArray, order: IntArray, geom: FloatArray,
+               used: NDArray[np.bool_], res: FloatArray) -> None:  # pragma: no cover - compiled
+    """One sample of the metrics named in RESULT_NAMES, written into ``res`` in that order.
+
+    Args:
+        p, v: All positions and velocities, (N, 2), m and m/s.
+        active: Live robots, (N,).
+        group: Group of each robot, (N,).
+        shapes: Each group's region as a row of :func:`swarm_mj.compiled._shape_row`, (G, 13).
+        refs, v_refs: Each group's reference point and velocity, (G, 2).
+        label: Each group's formation label (a group index), (G,).
+        areas: Each group's region area, (G,), m^2.
+        force: The forces the motors are asked for, (N, 2), N.
+        e_s, f_hat, degree, ranges, norms: The law's internals, (N, 2), (N, 2), (N,), (N,), (N,),
+            read only where ``ip`` says they exist.
+        pair_i, pair_j: The pairs the law sensed, (P,) each.
+        wall_lo, wall_hi: Wall corners, (W, 2), m.
+        pillars: Pillar centres and radii, (K, 3), m.
+        fp: MASS, FORCE_LIMIT, RADIUS, METRIC_RANGE, TOLERANCE.
+        ip: HAVE_OUT, HAVE_RANGES, HAVE_NORMS, F_MODEL (0/1 flags, the plant_kernels model switch).
+        f_c: The plant's f(v) coefficients (plant_kernels.DYNAMICS_KERNELS order).
+        pa, cs, cursor, order, geom: Scratch for the live positions and their cell grid.
+        used: Scratch, (G,).
+        res: Output, (len(RESULT_NAMES),).
+    """
+    nan = np.nan
+    mass, limit, tol, reach = fp[MASS], fp[FORCE_LIMIT], fp[TOLERANCE], fp[METRIC_RANGE]
+    have_out, have_ranges, have_norms = ip[HAVE_OUT] != 0, ip[HAVE_RANGES] != 0, ip[HAVE_NORMS] != 0
+    n = p.shape[0]
+    used[:] = False
+    n_live = n_inside = n_sat = n_wall = n_iso = 0
+    worst = -np.inf  # max violation
+    effort = speed = consensus = est = est_iso = norm_sum = range_sum = 0.0
+    range_min = np.inf
+    clearance = np.inf
+    for i in range(n):
+        if not active[i]:
+            continue
+        x, y = p[i, 0], p[i, 1]
+        pa[n_live, 0], pa[n_live, 1] = x, y
+        n_live += 1
+        g = group[i]
+        sh = shapes[g]
+        used[label[g]] = True
+        relx, rely = x - refs[g, 0], y - refs[g, 1]
+        if _inside(sh, relx, rely, tol):
+            n_inside += 1
+        viol = _violation(sh, relx, rely)
+        if viol != viol:  # np.max keeps a NaN: so does this (NaN > x is False from then on)
+            worst = nan
+        elif viol > worst:
+            worst = viol
+        fx, fy = force[i, 0], force[i, 1]
+        ax = min(max(fx, -limit), limit) / mass  # applied acceleration, m/s^2
+        ay = min(max(fy, -limit), limit) / mass
+        effort += ax * ax + ay * ay
+        if abs(fx) >= limit or abs(fy) >= limit:
+            n_sat += 1
+        dx, dy = v[i, 0] - v_refs[g, 0], v[i, 1] - v_refs[g, 1]
+        speed += np.sqrt(dx * dx + dy * dy)
+        for w in range(wall_lo.shape[0]):
+            if wall_lo[w, 0] < x < wall_hi[w, 0] and wall_lo[w, 1] < y < wall_hi[w, 1]:
+                n_wall += 1
+                break
+        for k in range(pillars.shape[0]):
+            qx, qy = x - pillars[k, 0], y - pillars[k, 1]
+            clearance = min(clearance, np.sqrt(qx * qx + qy * qy) - pillars[k, 2])
+        if have_out:
+            consensus += e_s[i, 0] * e_s[i, 0] + e_s[i, 1] * e_s[i, 1]
+            f0, f1 = unknown_dynamics(ip[F_MODEL], f_c, v[i, 0], v[i, 1])
+            ex, ey = f_hat[i, 0] - f0, f_hat[i, 1] - f1
+            est += ex * ex + ey * ey
+            if degree[i] == 0.0:
+                n_iso += 1
+                est_iso += ex * ex + ey * ey
+            if have_ranges:
+                range_sum += ranges[i]
+                range_min = min(range_min, ranges[i])
+            if have_norms:
+                norm_sum += norms[i]
+    # the minimum distance, capped at the metric range: over the law's pairs where every live robot
+    # senses at least that far (they then hold every closer pair), else over a grid of live robots
+    if have_out and have_ranges and n_live > 0 and range_min >= reach:
+        closest2 = np.inf
+        for k in range(len(pair_i)):
+            dx, dy = p[pair_i[k], 0] - p[pair_j[k], 0], p[pair_i[k], 1] - p[pair_j[k], 1]
+            closest2 = min(closest2, dx * dx + dy * dy)
+    else:
+        closest2 = _closest_pair(pa, n_live, reach, cs, cursor, order, geom)
+    closest = np.sqrt(closest2)  # sqrt is monotonic and correctly rounded: the smallest norm
+    area = 0.0
+    for f in range(len(used)):  # ascending labels, as np.unique lists them
+        if used[f]:
+            area += areas[f]
+    live = float(n_live)
+    res[0] = n_inside / live if n_live else nan
+    res[1] = worst if n_live else nan
+    res[2] = min(closest, reach)
+    res[3] = effort / live if n_live else 0.0
+    res[4] = n_wall
+    res[5] = clearance - fp[RADIUS] if pillars.shape[0] and n_live else nan
+    res[6] = speed / live if n_live else nan
+    res[7] = np.sqrt(consensus / live) if have_out and n_live else nan
+    res[8] = np.sqrt(norm_sum) if have_out and have_norms else nan
+    res[9] = np.sqrt(est / live) if have_out and n_live else nan
+    res[10] = np.sqrt(est_iso / n_iso) if have_out and n_iso else nan
+    res[11] = n_sat / live if n_live else nan
+    res[12] = live
+    res[13] = n_inside / area if area > 0.0 else nan
+    res[14] = range_sum / live if have_out and have_ranges and n_live else nan
