@@ -1,6 +1,10 @@
 """How well robots fill a region, from their positions alone.
 
-Pure numpy; imports neither mujoco nor rerun. Every function takes robot positions relative to the
+Pure numpy, but for the nearest-neighbour searches: those of the grid points (to the robots, to the
+boundary) and each robot's k-th nearest are the compiled, exact
+:func:`swarm_mj.metric_kernels.nearest_distance` and :func:`~swarm_mj.metric_kernels.kth_nearest`
+(their numpy references: :func:`swarm_mj.neighbors.nearest_distance`, :func:`reference_knn_radius`).
+Imports neither mujoco nor rerun. Every function takes robot positions relative to the
 region's reference point (``rel``, (N, 2), m) and a :class:`swarm_mj.regions.Region`, and describes
 one formation: call it once per formation (a group, or groups merged into one region).
 
@@ -46,11 +50,13 @@ sunflower and fail the ring and the band. A radial statistic alone cannot tell a
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 from numpy.typing import NDArray
 
 from swarm_mj import regions
-from swarm_mj.neighbors import nearest_distance
+from swarm_mj.metric_kernels import kth_nearest, nearest_distance
 
 FloatArray = NDArray[np.float64]
 
@@ -103,11 +109,15 @@ def _boundary_points(shape: regions.Shape, step: float) -> FloatArray:
     return np.concatenate(pts)
 
 
+@functools.lru_cache(maxsize=16)
 def _grid(shape: regions.Region, count: int) -> tuple[FloatArray, float, float]:
-    """Grid points in the region at pitch spacing / GRID_PER_SPACING, the pitch and the spacing."""
+    """Grid points in the region at pitch spacing / GRID_PER_SPACING, the pitch and the spacing
+    (kept: the empty circle and the empty area of one sample use the same grid; read-only)."""
     a = spacing(shape, count)
     step = a / GRID_PER_SPACING
-    return regions.grid_points(shape, step), step, a
+    pts = regions.grid_points(shape, step)
+    pts.flags.writeable = False
+    return pts, step, a
 
 
 def largest_empty_circle(shape: regions.Region, rel: FloatArray) -> float:
@@ -125,12 +135,15 @@ def largest_empty_circle(shape: regions.Region, rel: FloatArray) -> float:
     pts, step, a = _grid(shape, len(rel))
     if len(pts) == 0:
         return float("nan")
+    near = nearest_distance(pts, rel, cell=10.0 * step) if len(rel) else None  # to the robots, m
     if isinstance(shape, regions.Shape):
-        edge = nearest_distance(pts, _boundary_points(shape, step), cell=10.0 * step)
+        # min(to the boundary, to the robots): the boundary search stops at the nearest robot
+        # (most grid points lie deep inside, far from every boundary point)
+        edge = nearest_distance(pts, _boundary_points(shape, step), cell=10.0 * step, cap=near)
     else:
         edge = -regions.distance(shape, pts)[0]  # the depth: exact distance to the boundary
-    if len(rel):
-        edge = np.minimum(edge, nearest_distance(pts, rel, cell=10.0 * step))
+        if near is not None:
+            edge = np.minimum(edge, near)
     return float(2.0 * np.max(edge) / a)
 
 
@@ -176,21 +189,30 @@ def knn_density(p: FloatArray, k: int = DENSITY_K, shape: regions.Region | None 
     n = len(p)
     if n <= k:
         return np.full(n, np.nan)
-    r_k = np.empty(n)
-    chunk = max(1, 2_000_000 // n)  # rows of distances per block: about 16 MB at a time
-    sq = np.einsum("ij,ij->i", p, p)
-    for s in range(0, n, chunk):
-        e = min(n, s + chunk)
-        d2 = sq[s:e, None] - 2.0 * p[s:e] @ p.T + sq[None, :]
-        d2[np.arange(e - s), np.arange(s, e)] = np.inf  # not its own neighbour
-        r_k[s:e] = np.sqrt(np.maximum(np.partition(d2, k - 1, axis=1)[:, k - 1], 0.0))
-    r_k = np.maximum(r_k, 1e-12)
+    # the k-th nearest other robot through a cell grid, O(N k): the dense (N, N) distances took
+    # 2.7 s at 10,000 robots (reference_knn_radius is that search, for the tests)
+    r_k = np.maximum(kth_nearest(p, k), 1e-12)
     area = np.pi * r_k**2
     if shape is not None:
         pts = p[:, None, :] + r_k[:, None, None] * _DISC[None, :, :]  # (N, K, 2)
         share = regions.inside(shape, pts.reshape(-1, 2), 0.0).reshape(n, -1).mean(axis=1)
         area = area * np.maximum(share, 1.0 / len(_DISC))
     return k / area
+
+
+def reference_knn_radius(p: FloatArray, k: int = DENSITY_K) -> FloatArray:
+    """The dense reference of the k-th-nearest search: distance from each robot of p (N, 2) to its
+    k-th nearest other robot, m, (N,), from blocks of the full distance matrix (N > k)."""
+    n = len(p)
+    r_k = np.empty(n)
+    chunk = max(1, 2_000_000 // n)  # rows of distances per block: about 16 MB at a time
+    for s in range(0, n, chunk):
+        e = min(n, s + chunk)
+        d = p[s:e, None, :] - p[None, :, :]  # (B, N, 2)
+        d2 = d[..., 0] * d[..., 0] + d[..., 1] * d[..., 1]
+        d2[np.arange(e - s), np.arange(s, e)] = np.inf  # not its own neighbour
+        r_k[s:e] = np.sqrt(np.partition(d2, k - 1, axis=1)[:, k - 1])
+    return r_k
 
 
 def median_density(p: FloatArray, k: int = DENSITY_K, shape: regions.Region | None = None) -> float:

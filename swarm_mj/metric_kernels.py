@@ -25,7 +25,19 @@ import numpy as np
 from numba import njit
 from numpy.typing import NDArray
 
-from swarm_mj.compiled import SA_IN, SB_IN, SHOLE, SSIZE, _cell_span, _frame, _grid_build, _inside, _levels
+from swarm_mj.compiled import (
+    SA,
+    SA_IN,
+    SB,
+    SB_IN,
+    SHOLE,
+    SSIZE,
+    _cell_span,
+    _frame,
+    _grid_build,
+    _inside,
+    _levels,
+)
 from swarm_mj.plant_kernels import unknown_dynamics
 
 FloatArray = NDArray[np.float64]
@@ -44,8 +56,17 @@ RESULT_NAMES = ("inside_fraction", "max_violation", "min_distance", "control_eff
 @njit(**_JIT)
 def _violation(sh: FloatArray, x: float, y: float) -> float:
     """regions.violation of one robot at rel = (x, y), m: the level outside times the local radius."""
-    rho_out, rho_in = _levels(sh, x, y)
     qx, qy = _frame(sh, x, y)
+    # clearly inside (squared levels 1e-12 from the boundary, far beyond hypot's rounding): both
+    # terms are max(0, ...) = 0 exactly, without the three hypot calls
+    u, w = qx / sh[SA], qy / sh[SB]
+    if u * u + w * w < 1.0 - 1e-12:
+        if sh[SHOLE] == 0.0:
+            return 0.0
+        ui, wi = qx / sh[SA_IN], qy / sh[SB_IN]
+        if ui * ui + wi * wi > 1.0 + 1e-12:
+            return 0.0
+    rho_out, rho_in = _levels(sh, x, y)
     dist = np.hypot(qx, qy)
     theta_r = dist / max(rho_out, 1e-300) if rho_out > 1e-12 else sh[SSIZE]
     out = max(0.0, rho_out - 1.0) * theta_r
@@ -129,6 +150,8 @@ def per_sample(p: FloatArray, v: FloatArray, active: NDArray[np.bool_], group: I
     effort = speed = consensus = est = est_iso = norm_sum = range_sum = 0.0
     range_min = np.inf
     clearance = np.inf
+    g_row = -1
+    sh = shapes[0]
     for i in range(n):
         if not active[i]:
             continue
@@ -136,7 +159,9 @@ def per_sample(p: FloatArray, v: FloatArray, active: NDArray[np.bool_], group: I
         pa[n_live, 0], pa[n_live, 1] = x, y
         n_live += 1
         g = group[i]
-        sh = shapes[g]
+        if g != g_row:  # a row view per group change, not per robot (each view is refcounted)
+            sh = shapes[g]
+            g_row = g
         used[label[g]] = True
         relx, rely = x - refs[g, 0], y - refs[g, 1]
         if _inside(sh, relx, rely, tol):
@@ -204,3 +229,162 @@ def per_sample(p: FloatArray, v: FloatArray, active: NDArray[np.bool_], group: I
     res[12] = live
     res[13] = n_inside / area if area > 0.0 else nan
     res[14] = range_sum / live if have_out and have_ranges and n_live else nan
+
+
+# --- coverage (swarm_mj.coverage): nearest sites of many grid points ---------------------------------
+
+
+@njit(**_JIT)
+def _cell_nearest(x: float, y: float, sites: FloatArray, cs: IntArray, order: IntArray, cc: int,
+                  best: float) -> float:
+    """The smaller of ``best`` and the squared distance from (x, y) to the sites of cell cc."""
+    for m in range(cs[cc], cs[cc + 1]):
+        b = order[m]
+        dx = x - sites[b, 0]
+        dy = y - sites[b, 1]
+        d2 = dx * dx + dy * dy
+        if d2 < best:
+            best = d2
+    return best
+
+
+@njit(**_JIT)
+def _nearest_within(points: FloatArray, sites: FloatArray, cell: float, cap: FloatArray, cs: IntArray,
+                    cursor: IntArray, order: IntArray, geom: FloatArray,
+                    out: FloatArray) -> None:  # pragma: no cover - compiled
+    """out[q] = min(cap[q], distance from points[q] to its nearest site), m, exactly.
+
+    The sites are counting-sorted into cells at least ``cell`` wide; each point visits the rings
+    of cells around its own, outward, until every unvisited site is farther than both the nearest
+    found and its cap (a site in ring k + 1 or beyond is at least k cells away).
+    """
+    ns = sites.shape[0]
+    _grid_build(sites, ns, cell, cs, cursor, order, geom)
+    x0, y0, c, nx, ny = geom[0], geom[1], geom[2], int(geom[3]), int(geom[4])
+    for q in range(points.shape[0]):
+        x, y = points[q, 0], points[q, 1]
+        limit = cap[q]
+        best = np.inf  # squared, m^2
+        fx, fy = np.floor((x - x0) / c), np.floor((y - y0) / c)
+        if ns == 0 or not (np.isfinite(fx) and np.isfinite(fy)):
+            out[q] = min(np.inf, limit)
+            continue
+        cx = int(min(max(fx, -1e15), 1e15))
+        cy = int(min(max(fy, -1e15), 1e15))
+        k = max(0, -cx, cx - (nx - 1), -cy, cy - (ny - 1))  # the first ring that reaches the grid
+        while True:
+            lo_x, hi_x, lo_y, hi_y = cx - k, cx + k, cy - k, cy + k
+            for i in range(max(lo_x, 0), min(hi_x, nx - 1) + 1):
+                if i == lo_x or i == hi_x:  # a whole column of the ring
+                    for j in range(max(lo_y, 0), min(hi_y, ny - 1) + 1):
+                        best = _cell_nearest(x, y, sites, cs, order, i * ny + j, best)
+                else:  # its top and bottom cells
+                    if 0 <= lo_y < ny:
+                        best = _cell_nearest(x, y, sites, cs, order, i * ny + lo_y, best)
+                    if 0 <= hi_y < ny:
+                        best = _cell_nearest(x, y, sites, cs, order, i * ny + hi_y, best)
+            reach = k * c * (1.0 - 1e-9)  # every site not yet visited is at least this far, m
+            if best <= reach * reach or reach >= limit:
+                break
+            if lo_x <= 0 and hi_x >= nx - 1 and lo_y <= 0 and hi_y >= ny - 1:
+                break  # the whole grid seen
+            k += 1
+        out[q] = min(np.sqrt(best), limit)
+
+
+def nearest_distance(points: FloatArray, sites: FloatArray, cell: float,
+                     cap: FloatArray | None = None) -> FloatArray:
+    """Distance from each point (K, 2) to its nearest site (N, 2), m, (K,), exactly; inf with no
+    site. With ``cap`` (K,), min(cap, distance): the search stops at the cap. The compiled
+    counterpart of :func:`swarm_mj.neighbors.nearest_distance` (its reference), same cell width."""
+    points = np.ascontiguousarray(points, dtype=np.float64)
+    sites = np.ascontiguousarray(sites, dtype=np.float64)
+    ns = len(sites)
+    cells = 4 * ns + 64
+    out = np.empty(len(points))
+    limit = np.full(len(points), np.inf) if cap is None else np.ascontiguousarray(cap, dtype=np.float64)
+    _nearest_within(points, sites, float(cell), limit, np.zeros(cells + 1, dtype=np.int64),
+                    np.zeros(cells, dtype=np.int64), np.zeros(max(ns, 1), dtype=np.int64), np.zeros(5), out)
+    return out
+
+
+@njit(**_JIT)
+def _kth_nearest(p: FloatArray, k: int, cell: float, cs: IntArray, cursor: IntArray, order: IntArray,
+                 geom: FloatArray, top: FloatArray, out: FloatArray) -> None:  # pragma: no cover
+    """out[i] = distance from p[i] to its k-th nearest other point, m, exactly (rings of cells
+    outward, as in _nearest_within, until the k-th nearest found is nearer than every unvisited
+    point); ``top`` is scratch of length k."""
+    n = p.shape[0]
+    _grid_build(p, n, cell, cs, cursor, order, geom)
+    x0, y0, c, nx, ny = geom[0], geom[1], geom[2], int(geom[3]), int(geom[4])
+    for a in range(n):
+        x, y = p[a, 0], p[a, 1]
+        top[:] = np.inf  # the k smallest squared distances so far, ascending
+        cx = min(max(int((x - x0) / c), 0), nx - 1)  # as _grid_build files it
+        cy = min(max(int((y - y0) / c), 0), ny - 1)
+        r = 0
+        while True:
+            for i in range(max(cx - r, 0), min(cx + r, nx - 1) + 1):
+                whole = i == cx - r or i == cx + r
+                for j in range(max(cy - r, 0), min(cy + r, ny - 1) + 1):
+                    if not whole and j != cy - r and j != cy + r:
+                        continue
+                    cc = i * ny + j
+                    for m in range(cs[cc], cs[cc + 1]):
+                        b = order[m]
+                        if b == a:
+                            continue
+                        dx = x - p[b, 0]
+                        dy = y - p[b, 1]
+                        d2 = dx * dx + dy * dy
+                        if d2 < top[k - 1]:  # insert, keeping top sorted
+                            s = k - 1
+                            while s > 0 and top[s - 1] > d2:
+                                top[s] = top[s - 1]
+                                s -= 1
+                            top[s] = d2
+            reach = r * c * (1.0 - 1e-9)  # every point not yet visited is at least this far, m
+            if top[k - 1] <= reach * reach:
+                break
+            if cx - r <= 0 and cx + r >= nx - 1 and cy - r <= 0 and cy + r >= ny - 1:
+                break  # the whole grid seen
+            r += 1
+        out[a] = np.sqrt(top[k - 1])
+
+
+def kth_nearest(p: FloatArray, k: int) -> FloatArray:
+    """Distance from each point of p (N, 2) to its k-th nearest other point, m, (N,), exactly
+    (inf when there are k or fewer points); the compiled search of
+    :func:`swarm_mj.coverage.knn_density`."""
+    p = np.ascontiguousarray(p, dtype=np.float64)
+    n = len(p)
+    out = np.empty(n)
+    if n == 0:
+        return out
+    span = np.ptp(p, axis=0) if n > 1 else np.zeros(2)
+    # cells of about three points each where the swarm is even (the grid widens itself if too many)
+    cell = float(np.sqrt(3.0 * max(span[0], 1e-9) * max(span[1], 1e-9) / n))
+    cells = 4 * n + 64
+    _kth_nearest(p, k, cell, np.zeros(cells + 1, dtype=np.int64), np.zeros(cells, dtype=np.int64),
+                 np.zeros(n, dtype=np.int64), np.zeros(5), np.zeros(k), out)
+    return out
+
+
+_WARM = False
+
+
+def warm_up() -> None:
+    """Load (or, the first time, compile) every kernel with the argument types the sampler and
+    coverage pass, once per process, so that the step loop's first sample does not pay for it."""
+    global _WARM
+    if _WARM:
+        return
+    f1, f2, i1 = np.zeros(1), np.zeros((1, 2)), np.zeros(1, dtype=np.int64)
+    per_sample(f2, f2, np.ones(1, dtype=np.bool_), i1, np.ones((1, 13)), f2, f2, i1, f1, f2, f2, f2, f1,
+               f1, f1, i1, i1, f2, f2, np.zeros((0, 3)), np.ones(5), np.zeros(4, dtype=np.int64), f1,
+               f2, np.zeros(70, dtype=np.int64), np.zeros(69, dtype=np.int64), i1, np.zeros(5),
+               np.zeros(1, dtype=np.bool_), np.zeros(len(RESULT_NAMES)))
+    any_across(i1, i1, i1)
+    nearest_distance(f2, f2, 1.0)
+    kth_nearest(np.arange(16.0).reshape(8, 2), 6)
+    _WARM = True

@@ -14,7 +14,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from swarm_mj import coverage as cv
-from swarm_mj import regions
+from swarm_mj import metric_kernels, regions
 from swarm_mj.compiled import _shape_row
 from swarm_mj.config import Scenario
 from swarm_mj.controller import ControllerParams, ControlOutput
@@ -164,6 +164,7 @@ class MetricSampler:
         self._label_of: tuple[int, ...] | None = None
         self._label = np.zeros(0, dtype=np.int64)
         self._scratch: tuple[NDArray[np.generic], ...] | None = None
+        metric_kernels.warm_up()  # here, not in the step loop's first sample (0.1 s from the cache)
         sim = scenario.simulation
         every = int(round(sim.control_period / sim.timestep))  # physics steps per sample
         self.coverage_every = max(1, int(round(COVERAGE_PERIOD / sim.control_period)))  # samples

@@ -1,6 +1,6 @@
 """The compiled per-sample metrics (swarm_mj.metric_kernels) against the numpy reference
 (MetricSampler.reference_values), on samples captured from real runs of shipped scenarios and on
-edge cases made from them.
+edge cases made from them; and coverage's compiled searches against numpy's.
 
 Counts, fractions of counts, maxima and minima must agree exactly (both make the same decisions
 from the same arithmetic); means and norms to 1e-12 relative (the kernel sums robot by robot,
@@ -14,10 +14,13 @@ import math
 import numpy as np
 import pytest
 
+from swarm_mj import coverage as cv
+from swarm_mj import metric_kernels as mk
 from swarm_mj import regions
 from swarm_mj.config import load_scenario, scenario_path
 from swarm_mj.metric_kernels import RESULT_NAMES
-from swarm_mj.metrics import MetricSampler
+from swarm_mj.metrics import Formation, MetricSampler, coverage
+from swarm_mj.neighbors import nearest_distance
 from swarm_mj.sim import Simulation
 
 TOL = 1e-12
@@ -222,3 +225,79 @@ def test_whole_run_series_agree_with_the_reference_sampler():
         both_nan = np.isnan(got) & np.isnan(want)
         rel = np.abs(got - want)[~both_nan] / np.maximum(np.abs(want[~both_nan]), 1e-300)
         assert np.all((got[~both_nan] == want[~both_nan]) | (rel <= TOL)), name
+
+
+# --- coverage's searches ------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("k, n, cell", [(5, 1, 1.0), (400, 9, 0.5), (3000, 300, 0.3), (20000, 2500, 0.2)])
+def test_nearest_distance_is_the_exact_nearest_site(k, n, cell):
+    rng = np.random.default_rng(k)
+    points = rng.uniform(-10.0, 10.0, (k, 2))
+    sites = rng.uniform(-6.0, 6.0, (n, 2))  # points both inside and well outside their spread
+    dx, dy = points[:, None, 0] - sites[None, :, 0], points[:, None, 1] - sites[None, :, 1]
+    exact = np.sqrt(np.min(dx * dx + dy * dy, axis=1))
+    np.testing.assert_array_equal(mk.nearest_distance(points, sites, cell), exact)
+    cap = rng.uniform(0.0, 3.0, k)
+    np.testing.assert_array_equal(mk.nearest_distance(points, sites, cell, cap=cap), np.minimum(exact, cap))
+    # numpy's search agrees to the rounding of its expanded |p|^2 - 2 p.s + |s|^2
+    np.testing.assert_allclose(nearest_distance(points, sites, cell), exact, rtol=1e-9)
+    assert np.all(np.isinf(mk.nearest_distance(points, sites[:0], cell)))
+
+
+@pytest.mark.parametrize("n", [7, 40, 700])
+@pytest.mark.parametrize("layout", ["even", "line", "clustered"])
+def test_kth_nearest_is_the_dense_search(n, layout):
+    rng = np.random.default_rng(n)
+    p = rng.uniform(-10.0, 10.0, (n, 2))
+    if layout == "line":
+        p[:, 1] = 0.0
+    if layout == "clustered":
+        p[: n // 2] = 5.0 + 0.01 * p[: n // 2]
+    np.testing.assert_array_equal(mk.kth_nearest(p, cv.DENSITY_K), cv.reference_knn_radius(p))
+
+
+def _reference_searches(monkeypatch):
+    """coverage with numpy's searches, as it was computed before the kernels."""
+    def nearest(points, sites, cell, cap=None):
+        d = nearest_distance(points, sites, cell)
+        return d if cap is None else np.minimum(d, cap)
+
+    monkeypatch.setattr(cv, "nearest_distance", nearest)
+    monkeypatch.setattr(cv, "kth_nearest", lambda p, k: cv.reference_knn_radius(p, k))
+
+
+def _formations(sim, inputs):
+    _, shapes, refs, _, p, _, active, label, _ = inputs
+    gl = sim.group[active]
+    forms = [Formation(np.flatnonzero(np.asarray(label)[gl] == f), shapes[f], refs[f],
+                       gl[np.asarray(label)[gl] == f]) for f in np.unique(np.asarray(label)[gl])]
+    return forms, p[active]
+
+
+@pytest.mark.parametrize("name", ["narrow_space", "merging", "robot_loss"])
+def test_coverage_values_are_unchanged_by_the_kernels(runs, name, monkeypatch):
+    sim, captured = runs[name]
+    fast = [coverage(*_formations(sim, inputs)) for inputs in captured[::2]]
+    _reference_searches(monkeypatch)
+    for got, inputs in zip(fast, captured[::2], strict=True):
+        want = coverage(*_formations(sim, inputs))
+        assert got.keys() == want.keys()
+        for key, b in want.items():
+            assert (math.isnan(b) and math.isnan(got[key])) or abs(got[key] - b) <= 1e-9 * abs(b), key
+
+
+def test_coverage_of_a_thousand_robots_is_unchanged(monkeypatch):
+    # big enough for numpy's cell search and its dense fallback; a ring with a rotated ellipse
+    rng = np.random.default_rng(5)
+    ring = regions.Shape(a=30.0, b=18.0, a_in=8.0, b_in=5.0, angle=0.4)
+    p = rng.uniform(-32.0, 32.0, (4000, 2))
+    p = p[regions.inside(ring, p, 0.05)][:1000]
+    groups = (np.arange(len(p)) % 3 == 0).astype(np.int64)
+    forms = [Formation(np.arange(len(p)), ring, np.zeros(2), groups)]
+    got = coverage(forms, p)
+    _reference_searches(monkeypatch)
+    want = coverage(forms, p)
+    for key, b in want.items():
+        assert abs(got[key] - b) <= 1e-9 * abs(b), key
+    assert 0.0 < want["empty_area"] < 1.0 and np.isfinite(want["density_ratio"])
