@@ -109,10 +109,12 @@ def _boundary_points(shape: regions.Shape, step: float) -> FloatArray:
     return np.concatenate(pts)
 
 
-@functools.lru_cache(maxsize=16)
+@functools.lru_cache(maxsize=4)
 def _grid(shape: regions.Region, count: int) -> tuple[FloatArray, float, float]:
     """Grid points in the region at pitch spacing / GRID_PER_SPACING, the pitch and the spacing
-    (kept: the empty circle and the empty area of one sample use the same grid; read-only)."""
+    (kept: the empty circle and the empty area of one formation use the same grid; read-only; a
+    few only, since a blending region makes a new grid at every evaluation: 3.5 MB each at 10,000
+    robots)."""
     a = spacing(shape, count)
     step = a / GRID_PER_SPACING
     pts = regions.grid_points(shape, step)
