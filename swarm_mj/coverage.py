@@ -56,7 +56,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from swarm_mj import regions
-from swarm_mj.metric_kernels import kth_nearest, nearest_distance
+from swarm_mj.metric_kernels import disc_shares, kth_nearest, nearest_distance
 
 FloatArray = NDArray[np.float64]
 
@@ -196,10 +196,19 @@ def knn_density(p: FloatArray, k: int = DENSITY_K, shape: regions.Region | None 
     r_k = np.maximum(kth_nearest(p, k), 1e-12)
     area = np.pi * r_k**2
     if shape is not None:
-        pts = p[:, None, :] + r_k[:, None, None] * _DISC[None, :, :]  # (N, K, 2)
-        share = regions.inside(shape, pts.reshape(-1, 2), 0.0).reshape(n, -1).mean(axis=1)
+        if regions.is_basic(shape):  # compiled, the same decisions without the (N, K, 2) points
+            share = disc_shares(shape, p, r_k, _DISC)  # type: ignore[arg-type]
+        else:
+            share = disc_share_reference(shape, p, r_k)
         area = area * np.maximum(share, 1.0 / len(_DISC))
     return k / area
+
+
+def disc_share_reference(shape: regions.Region, p: FloatArray, r_k: FloatArray) -> FloatArray:
+    """Share of each robot's disc of radius r_k in the region, on the 256 points of ``_DISC``, (N,)
+    (the numpy reference of :func:`swarm_mj.metric_kernels.disc_shares`, and its compound path)."""
+    pts = p[:, None, :] + r_k[:, None, None] * _DISC[None, :, :]  # (N, K, 2)
+    return regions.inside(shape, pts.reshape(-1, 2), 0.0).reshape(len(p), -1).mean(axis=1)
 
 
 def reference_knn_radius(p: FloatArray, k: int = DENSITY_K) -> FloatArray:

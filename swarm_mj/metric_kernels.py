@@ -25,6 +25,7 @@ import numpy as np
 from numba import njit
 from numpy.typing import NDArray
 
+from swarm_mj import regions
 from swarm_mj.compiled import (
     SA,
     SA_IN,
@@ -33,10 +34,12 @@ from swarm_mj.compiled import (
     SHOLE,
     SSIZE,
     _cell_span,
+    _disc_inside_count,
     _frame,
     _grid_build,
     _inside,
     _levels,
+    _shape_row,
 )
 from swarm_mj.plant_kernels import unknown_dynamics
 
@@ -370,6 +373,31 @@ def kth_nearest(p: FloatArray, k: int) -> FloatArray:
     return out
 
 
+@njit(**_JIT)
+def _disc_shares(rel: FloatArray, r_k: FloatArray, sh: FloatArray, disc: FloatArray, hdisc: FloatArray,
+                 out: FloatArray) -> None:  # pragma: no cover - compiled
+    """out[i] = share of the disc points rel[i] + r_k[i] disc_k that lie in the region (tolerance
+    0), as coverage.knn_density's ``regions.inside`` counts them (compiled._disc_inside_count:
+    whole discs decided from the centre, the rest point by point); ``hdisc`` is scratch."""
+    zero = np.zeros(2)
+    for i in range(rel.shape[0]):
+        h = r_k[i]
+        for k in range(disc.shape[0]):
+            hdisc[k, 0] = h * disc[k, 0]
+            hdisc[k, 1] = h * disc[k, 1]
+        out[i] = _disc_inside_count(sh, rel[i, 0], rel[i, 1], zero, hdisc, h, 0.0) / disc.shape[0]
+
+
+def disc_shares(shape: regions.Shape, rel: FloatArray, r_k: FloatArray, disc: FloatArray) -> FloatArray:
+    """Share of each robot's disc (radius r_k[i] about rel[i], sampled by the unit-disc points
+    ``disc`` (K, 2)) inside a basic region, (N,); the compiled count of coverage.knn_density."""
+    out = np.empty(len(rel))
+    _disc_shares(np.ascontiguousarray(rel, dtype=np.float64), np.ascontiguousarray(r_k, dtype=np.float64),
+                 np.array(_shape_row(shape, "unit_gradient")), np.ascontiguousarray(disc, dtype=np.float64),
+                 np.empty((len(disc), 2)), out)
+    return out
+
+
 _WARM = False
 
 
@@ -387,4 +415,5 @@ def warm_up() -> None:
     any_across(i1, i1, i1)
     nearest_distance(f2, f2, 1.0)
     kth_nearest(np.arange(16.0).reshape(8, 2), 6)
+    disc_shares(regions.Shape(1.0, 1.0), f2, f1 + 0.5, np.zeros((4, 2)))
     _WARM = True

@@ -265,6 +265,7 @@ def _reference_searches(monkeypatch):
 
     monkeypatch.setattr(cv, "nearest_distance", nearest)
     monkeypatch.setattr(cv, "kth_nearest", lambda p, k: cv.reference_knn_radius(p, k))
+    monkeypatch.setattr(cv, "disc_shares", lambda shape, p, r_k, disc: cv.disc_share_reference(shape, p, r_k))
 
 
 def _formations(sim, inputs):
@@ -301,3 +302,16 @@ def test_coverage_of_a_thousand_robots_is_unchanged(monkeypatch):
     for key, b in want.items():
         assert abs(got[key] - b) <= 1e-9 * abs(b), key
     assert 0.0 < want["empty_area"] < 1.0 and np.isfinite(want["density_ratio"])
+
+
+@pytest.mark.parametrize("shape", [regions.circle(6.0),
+                                   regions.Shape(a=7.0, b=4.0, a_in=2.0, b_in=1.2, angle=0.9)])
+def test_disc_shares_count_as_regions_inside_counts(shape):
+    # discs wholly inside, wholly outside and across both boundaries, of many sizes
+    rng = np.random.default_rng(11)
+    rel = rng.uniform(-9.0, 9.0, (3000, 2))
+    r_k = rng.uniform(0.01, 3.0, 3000)
+    got = mk.disc_shares(shape, rel, r_k, cv._DISC)
+    want = cv.disc_share_reference(shape, rel, r_k)
+    np.testing.assert_array_equal(got, want)
+    assert np.any(want == 0.0) and np.any(want == 1.0) and np.any((want > 0.0) & (want < 1.0))

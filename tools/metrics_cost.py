@@ -6,7 +6,8 @@ inputs of its last few samples, then times ``MetricSampler.sample`` on them with
 batch in one process so that load on a shared machine slows both alike. Coverage is not due in
 the timed calls (it is evaluated every 2 s of simulated time); its cost per evaluation on the last
 sample is printed after, once with numpy's nearest-neighbour searches (``neighbors.nearest_distance``,
-``coverage.reference_knn_radius``: the searches before the kernels) and once with the compiled ones.
+``coverage.reference_knn_radius``, ``coverage.disc_share_reference``: the searches before the
+kernels) and once with the compiled ones.
 Prints CPU microseconds per sample (one control step) and per physics step, and milliseconds per
 coverage evaluation.
 
@@ -72,16 +73,16 @@ def measure(n: int, reps: int) -> str:
     args, _ = kept[-1]
     t, _, shapes, refs, _, p, _, active, label, merge_start = args[:10]
     cov = {}
-    for name, searches in (("numpy", NUMPY_SEARCHES), ("compiled", (cv.nearest_distance, cv.kth_nearest))):
-        saved = cv.nearest_distance, cv.kth_nearest
-        cv.nearest_distance, cv.kth_nearest = searches
+    compiled = (cv.nearest_distance, cv.kth_nearest, cv.disc_shares)
+    for name, searches in (("numpy", NUMPY_SEARCHES), ("compiled", compiled)):
+        cv.nearest_distance, cv.kth_nearest, cv.disc_shares = searches
         try:
             cv._grid.cache_clear()  # each evaluation builds its grid (then shared by its two metrics)
             t0 = time.process_time()
             samplers["compiled"]._evaluate_coverage(shapes, refs, p, active, label, merge_start)
             cov[name] = (time.process_time() - t0) * 1e3
         finally:
-            cv.nearest_distance, cv.kth_nearest = saved
+            cv.nearest_distance, cv.kth_nearest, cv.disc_shares = compiled
     return (f"{n:>6} robots | per sample: numpy {per['numpy']:7.1f} us "
             f"({per['numpy'] / every:6.1f} per physics step), "
             f"compiled {per['compiled']:6.1f} us ({per['compiled'] / every:5.1f}), "
@@ -94,7 +95,8 @@ def _numpy_nearest(points, sites, cell, cap=None):  # type: ignore[no-untyped-de
     return d if cap is None else np.minimum(d, cap)
 
 
-NUMPY_SEARCHES = (_numpy_nearest, lambda p, k: cv.reference_knn_radius(p, k))
+NUMPY_SEARCHES = (_numpy_nearest, lambda p, k: cv.reference_knn_radius(p, k),
+                  lambda shape, p, r_k, disc: cv.disc_share_reference(shape, p, r_k))
 
 
 def main(argv: list[str]) -> int:
