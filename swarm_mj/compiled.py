@@ -42,8 +42,11 @@ import numpy as np
 from numba import njit
 from numpy.typing import NDArray
 
+from swarm_mj import (
+    _jit_cache,  # noqa: F401  (before any @njit: the kernels' cache stamp)
+    regions,
+)
 from swarm_mj import controller as ctl
-from swarm_mj import regions
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]

@@ -25,7 +25,10 @@ import numpy as np
 from numba import njit
 from numpy.typing import NDArray
 
-from swarm_mj import regions
+from swarm_mj import (
+    _jit_cache,  # noqa: F401  (before any @njit: the kernels' cache stamp)
+    regions,
+)
 from swarm_mj.compiled import (
     SA,
     SA_IN,

@@ -19,6 +19,7 @@ import numpy as np
 from numba import njit
 from numpy.typing import NDArray
 
+from swarm_mj import _jit_cache  # noqa: F401  (before any @njit: the kernels' cache stamp)
 from swarm_mj.plant import Plant
 
 FloatArray = NDArray[np.float64]

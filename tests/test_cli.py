@@ -22,7 +22,8 @@ def _start(*args: str) -> subprocess.Popen[str]:
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
 def test_signal_stops_the_run_and_keeps_its_outputs(tmp_path, sig):
     rrd, summary = tmp_path / "run.rrd", tmp_path / "run.json"
-    proc = _start("run", "narrow_space", "--rrd", str(rrd), "--summary", str(summary))
+    # 120 s of simulated time: the 31 s run ends in about 2 s, before its first progress line
+    proc = _start("run", "narrow_space", "--duration", "120", "--rrd", str(rrd), "--summary", str(summary))
     deadline = time.monotonic() + 120
     assert proc.stderr is not None
     line = proc.stderr.readline()  # the first progress line: the step loop is running
@@ -35,7 +36,7 @@ def test_signal_stops_the_run_and_keeps_its_outputs(tmp_path, sig):
     assert "Traceback" not in err
     doc = json.loads(summary.read_text())
     assert doc["status"] == "interrupted" and not doc["passed"]
-    assert 0 < doc["simulated_time"] < 31.0
+    assert 0 < doc["simulated_time"] < 120.0
     from rerun.chunk import RrdReader
 
     entities = {chunk.entity_path for store in RrdReader(rrd).recordings()
