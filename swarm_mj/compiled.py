@@ -424,30 +424,42 @@ def _basis(f: FloatArray, phi: FloatArray, nb: int, nt: int) -> int:
     return k
 
 
-@njit(**_JIT)
-def _update(w: FloatArray, out: FloatArray, phi: FloatArray, k: int, drive0: float, drive1: float,
-            decay: float) -> None:
-    """out = decay Phi + phi (x) drive, eq. (21): the reference's arithmetic (no fused multiply-add),
-    so the new weights are bit-identical for the same inputs. ``out`` may be ``w``."""
+@njit(**_SUMS)
+def _update(w: FloatArray, phi: FloatArray, k: int, drive0: float, drive1: float, decay: float) -> float:
+    """Phi <- decay Phi + phi (x) drive in place, eq. (21); returns ||Phi_new||^2.
+
+    The step and the deferred update both take this routine, so their new weights are the same
+    bits; the update itself is the reference's arithmetic (a product, a product, a sum: no fused
+    multiply-add), only the norm's sum is reordered. One row at a time and in place, so that the
+    loop vectorises: with a separate output array that may be the input, the compiler's overlap
+    check fails for in-place calls and the loop ran scalar (350 against 180 ns per robot).
+    """
+    r0, r1 = w[0], w[1]
+    total = 0.0
     for c in range(k):
-        out[0, c] = w[0, c] * decay + drive0 * phi[c]
-        out[1, c] = w[1, c] * decay + drive1 * phi[c]
+        x = r0[c] * decay + drive0 * phi[c]
+        r0[c] = x
+        total += x * x
+    for c in range(k):
+        x = r1[c] * decay + drive1 * phi[c]
+        r1[c] = x
+        total += x * x
+    return total
 
 
 @njit(**_JIT)
-def _network(w: FloatArray, out: FloatArray, f: FloatArray, phi: FloatArray, nb: int, nt: int,
-             drive0: float, drive1: float, decay: float) -> tuple[float, float, float]:
-    """f_hat = Phi^T phi (eq. 20) and out = decay Phi + phi (x) drive (eq. 21) for one robot.
+def _network(w: FloatArray, f: FloatArray, phi: FloatArray, nb: int, nt: int, drive0: float,
+             drive1: float, decay: float) -> tuple[float, float, float]:
+    """f_hat = Phi^T phi (eq. 20), then Phi <- decay Phi + phi (x) drive (eq. 21), for one robot.
 
-    ``w`` and ``out`` are its weights (2, n), ``out`` may be ``w``; ``f`` the per-axis factors
-    (4, max levels); ``phi`` a buffer (n,) for the basis. Only the sums' order differs from the
-    reference. The robot's 2 n weights are read from memory once (the second pass finds them in
-    cache). Returns (f_hat_x, f_hat_y, ||Phi_new||^2).
+    ``w`` is its weights (2, n), updated in place; ``f`` the per-axis factors (4, max levels);
+    ``phi`` a buffer (n,) for the basis. Only the sums' order differs from the reference. The
+    robot's 2 n weights are read from memory once (the update finds them in cache). Returns
+    (f_hat_x, f_hat_y, ||Phi_new||^2).
     """
     k = _basis(f, phi, nb, nt)
     fx, fy = _dot2(w, phi, k)
-    _update(w, out, phi, k, drive0, drive1, decay)
-    return fx, fy, _norm_sq(out, k)
+    return fx, fy, _update(w, phi, k, drive0, drive1, decay)
 
 
 @njit(**_JIT)
@@ -463,8 +475,7 @@ def _deferred_update(weights: FloatArray, idx: IntArray, na: int, saved: FloatAr
         _axis_basis(saved[a, 2], lev_tr, w2, factors[2])
         _axis_basis(saved[a, 3], lev_tr, w2, factors[3])
         k = _basis(factors, phi, nb, nt)
-        w = weights[idx[a]]
-        _update(w, w, phi, k, saved[a, 4], saved[a, 5], decay)
+        _update(weights[idx[a]], phi, k, saved[a, 4], saved[a, 5], decay)
 
 
 @njit(**_JIT)
@@ -472,15 +483,16 @@ def _pass2(fp: FloatArray, ip: IntArray, pa: FloatArray, va: FloatArray, idx: In
            grp: IntArray, vrefs: FloatArray, ra: FloatArray, geom: FloatArray, cs: IntArray,
            order: IntArray, shape: FloatArray, apf: FloatArray, vic: FloatArray, wv: FloatArray,
            lev_nb: FloatArray, lev_tr: FloatArray, factors: FloatArray, phi: FloatArray,
-           weights: FloatArray, new_weights: FloatArray, dt: float, u_out: FloatArray,
+           weights: FloatArray, dt: float, u_out: FloatArray,
            es_out: FloatArray, fh_out: FloatArray, deg_out: FloatArray, norm_out: FloatArray,
            pair_i: IntArray, pair_j: IntArray, defer: bool, saved: FloatArray,
            norm_prev: FloatArray) -> None:
     """e_iv, e_ivr, e_is (eq. 13-15), u (eq. 20) and the network with eq. (21), robot by robot.
 
-    With ``defer`` the weights are only read (f_hat needs the weights before the step): each robot's
-    errors and drive go to ``saved`` for :func:`_deferred_update`, and the new weights' squared
-    norm comes from the old one (``norm_prev``) without them: ||decay Phi + drive (x) phi||^2 =
+    ``weights`` are updated in place. With ``defer`` they are only read (f_hat needs the weights
+    before the step): each robot's errors and drive go to ``saved`` for :func:`_deferred_update`,
+    and the new weights' squared norm comes from the old one (``norm_prev``) without them:
+    ||decay Phi + drive (x) phi||^2 =
     decay^2 ||Phi||^2 + 2 decay drive . (Phi^T phi) + |drive|^2 ||phi||^2.
     """
     adaptive = ip[ADAPTIVE] != 0
@@ -563,7 +575,7 @@ def _pass2(fp: FloatArray, ip: IntArray, pa: FloatArray, va: FloatArray, idx: In
                 saved[a, 0], saved[a, 1], saved[a, 2], saved[a, 3] = evx, evy, evrx, evry
                 saved[a, 4], saved[a, 5] = d0, d1
             else:
-                fx, fy, norm = _network(weights[i], new_weights[i], factors, phi, nb, nt, d0, d1, decay)
+                fx, fy, norm = _network(weights[i], factors, phi, nb, nt, d0, d1, decay)
             ux, uy = ux - fx, uy - fy
             fh_out[i, 0], fh_out[i, 1] = fx, fy
         else:
@@ -711,7 +723,7 @@ def _law_kernel(fp: FloatArray, ip: IntArray, pos: FloatArray, vel: FloatArray, 
 @njit(**_JIT)
 def _network_kernel(fp: FloatArray, ip: IntArray, idx: IntArray, grp: IntArray, shapes: FloatArray,
                     refs: FloatArray, vrefs: FloatArray, hdisc: FloatArray, tol: float, lev_nb: FloatArray,
-                    lev_tr: FloatArray, weights: FloatArray, new_weights: FloatArray, dt: float,
+                    lev_tr: FloatArray, weights: FloatArray, dt: float,
                     wf: FloatArray, wi: IntArray, geoms: FloatArray, cs: IntArray, cursor: IntArray,
                     factors: FloatArray, phi: FloatArray, in_region: NDArray[np.bool_], defer: bool,
                     saved: FloatArray, norm_prev: FloatArray, u: FloatArray, e_s: FloatArray,
@@ -722,7 +734,7 @@ def _network_kernel(fp: FloatArray, ip: IntArray, idx: IntArray, grp: IntArray, 
     na = len(idx)
     pa, ra = wf[0], wf[6, :, 0]
     _pass2(fp, ip, pa, wf[1], idx, na, grp, vrefs, ra, geoms[0], cs, wi[0], wf[2], wf[3], wf[4], wf[5],
-           lev_nb, lev_tr, factors, phi, weights, new_weights, dt, u, e_s, f_hat, degree, norm, pair_i,
+           lev_nb, lev_tr, factors, phi, weights, dt, u, e_s, f_hat, degree, norm, pair_i,
            pair_j, defer, saved, norm_prev)
     for a in range(na):
         out_ranges[idx[a]] = ra[a]
@@ -886,12 +898,9 @@ def _step(params: ctl.ControllerParams, state: ctl.ControllerState, obs: ctl.Obs
     if defer and ws.norm_of is not state.weights:  # first deferred step on these weights
         ws.norm_prev[:] = np.einsum("ijk,ijk->i", weights, weights)
         ws.norm_of = state.weights
-    if not params.network or in_place:
-        new_weights = weights
-    else:
-        new_weights = np.empty_like(weights)
-        if len(idx) < n:
-            new_weights[...] = weights  # robots that do not run keep their weights
+    # The kernels update the weights in place (see _update): the pure step updates a copy, in
+    # the same memory layout, so that the same compiled loops (and sums) serve both.
+    new_weights = weights if (not params.network or in_place) else weights.copy(order="K")
     n_pairs = _law_kernel(fp, ip, pos, vel, idx, grp, shapes, refs, ranges_all, obst, ws.wf, ws.wi,
                           ws.geoms, ws.cs, ws.cursor, ws.cs_o, ws.cursor_o)
     u, e_s, f_hat = np.zeros((n, 2)), np.zeros((n, 2)), np.zeros((n, 2))
@@ -899,7 +908,7 @@ def _step(params: ctl.ControllerParams, state: ctl.ControllerState, obs: ctl.Obs
     pair_i, pair_j = np.empty(n_pairs, dtype=np.int64), np.empty(n_pairs, dtype=np.int64)
     new_ranges = ranges_all.copy()
     _network_kernel(fp, ip, idx, grp, shapes, refs, vrefs, hdisc, ctl.DENSITY_TOLERANCE, lev_nb, lev_tr,
-                    weights, new_weights, float(dt), ws.wf, ws.wi, ws.geoms, ws.cs, ws.cursor, ws.factors,
+                    new_weights, float(dt), ws.wf, ws.wi, ws.geoms, ws.cs, ws.cursor, ws.factors,
                     ws.phi, ws.in_region, defer, ws.saved, ws.norm_prev, u, e_s, f_hat, degree, norm,
                     pair_i, pair_j, out_ranges, new_ranges)
     if defer:
