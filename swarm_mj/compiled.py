@@ -58,6 +58,7 @@ APF_SPEED_GAIN, APF_SPEED_MAX, SHAPE_ACCEL_MAX, MIN_DISTANCE, RBF_WIDTH_SQ, PI_H
 ADAPTIVE, SCALES_WITH_RANGE, IMAGES, YIELDS, SHAPE_VELOCITY, APF_VELOCITY, NETWORK = range(7)
 # Columns of a group's shape row (see _shape_row).
 SA, SB, SA_IN, SB_IN, SCOS, SSIN, SROT, S_OUT, S_IN, SHOLE, SSIZE, U_OUT, U_IN = range(13)
+IA, IB, IA_IN, IB_IN = range(13, 17)  # 1 / the radii (0 for a hole that is not there)
 
 _CELL_SLACK = 1.0 + 1e-9  # cells a hair wider than the radius: a pair exactly d apart stays adjacent
 _INSIDE_MARGIN = 1e-9  # normalised level margin of the whole-disc shortcut in the area estimate
@@ -592,50 +593,102 @@ def _pass2(fp: FloatArray, ip: IntArray, pa: FloatArray, va: FloatArray, idx: In
 @njit(**_JIT)
 def _disc_inside_count(sh: FloatArray, x: float, y: float, ref: FloatArray, hdisc: FloatArray,
                        h: float, tol: float) -> int:
-    """How many of the sensing disc's points (p + h disc_k - p_r) lie in the grown region.
-
-    A disc wholly inside or wholly outside is decided from its centre: the normalised levels are
-    norms with Lipschitz constant 1 / (smallest radius), so they change by at most h / min(a, b)
-    across the disc; a margin keeps rounding on the safe side, and otherwise every point is tested.
+    """How many of the sensing disc's points (p + h disc_k - p_r, ``hdisc`` (2, K)) lie in the
+    grown region: decided from the centre where it can be (:func:`_disc_shortcut`), else point by
+    point (:func:`_disc_points`).
     """
-    k_pts = len(hdisc)
-    rho_out, rho_in = _levels(sh, x - ref[0], y - ref[1])
-    spread_out = h / min(sh[SA], sh[SB])
+    count = _disc_shortcut(sh, x, y, ref, h, tol, hdisc.shape[1])
+    return count if count >= 0 else _disc_points(sh, x, y, ref, hdisc, tol)
+
+
+@njit(**_JIT)
+def _disc_shortcut(sh: FloatArray, x: float, y: float, ref: FloatArray, h: float, tol: float,
+                   k_pts: int) -> int:
+    """0 or ``k_pts`` for a disc wholly outside or wholly inside the grown region, else -1.
+
+    The normalised levels are norms with Lipschitz constant 1 / (smallest radius), so they change
+    by at most h / min(a, b) across the disc. The tests (rho - spread > limit etc.) are made on the
+    centre's squared levels against squared limits, without a hypot or a division; the margin is
+    far wider than the two forms' rounding apart.
+    """
     hole = sh[SHOLE] != 0.0
-    spread_in = h / min(sh[SA_IN], sh[SB_IN]) if hole else 0.0
     lo, hi = 1.0 - tol, 1.0 + tol
     m = _INSIDE_MARGIN
-    if rho_out - spread_out > hi + m or (hole and rho_in + spread_in < lo - m):
+    qx, qy = _frame(sh, x - ref[0], y - ref[1])
+    u, w = qx * sh[IA], qy * sh[IB]
+    r2 = u * u + w * w
+    spread_out = h * max(sh[IA], sh[IB])
+    far = hi + m + spread_out
+    if r2 > far * far:
         return 0
-    if rho_out + spread_out < hi - m and (not hole or rho_in - spread_in > lo + m):
+    q2 = spread_in = 0.0
+    if hole:
+        u, w = qx * sh[IA_IN], qy * sh[IB_IN]
+        q2 = u * u + w * w
+        spread_in = h * max(sh[IA_IN], sh[IB_IN])
+        deep = lo - m - spread_in
+        if deep > 0.0 and q2 < deep * deep:
+            return 0
+    near = hi - m - spread_out
+    clear = lo + m + spread_in
+    if near > 0.0 and r2 < near * near and (not hole or q2 > clear * clear):
         return k_pts
-    # Each point by its squared level in a cheaper form (offsets from the centre, reciprocals);
-    # within a sliver of 1e-9 of either limit, far wider than the two forms' rounding apart, the
-    # point is tested exactly as the reference tests it.
+    return -1
+
+
+@njit(**_JIT)
+def _disc_points(sh: FloatArray, x: float, y: float, ref: FloatArray, hdisc: FloatArray,
+                 tol: float) -> int:
+    """How many of the points p + h disc_k - p_r lie in the grown region, each tested."""
+    k_pts = hdisc.shape[1]
+    hole = sh[SHOLE] != 0.0
+    lo, hi = 1.0 - tol, 1.0 + tol
+    # Each point by its squared level in a cheaper form (offsets from the centre, reciprocals),
+    # branch-free so that the loop vectorises; a point within a sliver of 1e-9 of either limit, far
+    # wider than the two forms' rounding apart, is unsure, and a disc with one is tested again
+    # point by point, its unsure points exactly as the reference tests them.
     cx, cy = x - ref[0], y - ref[1]
     rot = sh[SROT] != 0.0
     cs, sn = sh[SCOS], sh[SSIN]
-    ia, ib = 1.0 / sh[SA], 1.0 / sh[SB]
-    iai = 1.0 / sh[SA_IN] if hole else 0.0
-    ibi = 1.0 / sh[SB_IN] if hole else 0.0
-    hi2, lo2 = hi * hi, lo * lo
+    ia, ib, iai, ibi = sh[IA], sh[IB], sh[IA_IN], sh[IB_IN]
+    out_lo, out_hi = hi * hi * (1.0 - 1e-9), hi * hi * (1.0 + 1e-9)
+    in_lo, in_hi = lo * lo * (1.0 - 1e-9), lo * lo * (1.0 + 1e-9)
     count = 0
+    unsure = 0
     for k in range(k_pts):
-        px, py = cx + hdisc[k, 0], cy + hdisc[k, 1]
+        px, py = cx + hdisc[0, k], cy + hdisc[1, k]
         if rot:
             px, py = cs * px + sn * py, -sn * px + cs * py
         u, w = px * ia, py * ib
         r2 = u * u + w * w
-        if r2 > hi2 * (1.0 + 1e-9):
+        sure_in = r2 < out_lo
+        edge = (r2 >= out_lo) & (r2 <= out_hi)
+        if hole:
+            u, w = px * iai, py * ibi
+            q2 = u * u + w * w
+            edge = edge | (sure_in & (q2 >= in_lo) & (q2 <= in_hi))
+            sure_in = sure_in & (q2 > in_hi)
+        count += sure_in
+        unsure += edge
+    if unsure == 0:
+        return count
+    count = 0
+    for k in range(k_pts):
+        px, py = cx + hdisc[0, k], cy + hdisc[1, k]
+        if rot:
+            px, py = cs * px + sn * py, -sn * px + cs * py
+        u, w = px * ia, py * ib
+        r2 = u * u + w * w
+        if r2 > out_hi:
             continue
-        sure = r2 < hi2 * (1.0 - 1e-9)
+        sure = r2 < out_lo
         if hole and sure:
             u, w = px * iai, py * ibi
             r2 = u * u + w * w
-            if r2 < lo2 * (1.0 - 1e-9):
+            if r2 < in_lo:
                 continue
-            sure = r2 > lo2 * (1.0 + 1e-9)
-        if sure or _inside(sh, (x + hdisc[k, 0]) - ref[0], (y + hdisc[k, 1]) - ref[1], tol):
+            sure = r2 > in_hi
+        if sure or _inside(sh, (x + hdisc[0, k]) - ref[0], (y + hdisc[1, k]) - ref[1], tol):
             count += 1
     return count
 
@@ -644,19 +697,29 @@ def _disc_inside_count(sh: FloatArray, x: float, y: float, ref: FloatArray, hdis
 def _adaptive_ranges(fp: FloatArray, pa: FloatArray, na: int, grp: IntArray, shapes: FloatArray,
                      refs: FloatArray, ra: FloatArray, hdisc: FloatArray, tol: float, dt: float,
                      geom: FloatArray, cs: IntArray, cursor: IntArray, order: IntArray,
-                     in_region: NDArray[np.bool_], idx: IntArray, new_ranges: FloatArray) -> None:
+                     sorted_xy: FloatArray, in_region: IntArray, idx: IntArray,
+                     new_ranges: FloatArray) -> None:
     """controller.adaptive_ranges and the filter step: d_i += alpha (target_i - d_i).
 
     n_i counts the robots within h of robot i (itself included) that lie in i's region; A_i is the
     area of i's sensing disc in the region; target = kappa sqrt(2 A_i / (sqrt(3) n_i)) in
     [range_min, h].
+
+    The robots are sorted into cells h wide, their positions and, per group, whether they lie in
+    the region (``in_region``, 0 or 1) copied in that order (``sorted_xy`` (2, N)): the three cells
+    of a column are then one contiguous run, counted in a loop without branches, which vectorises.
+    Robot i is in its own run at distance 0, so it counts itself when it lies in its region.
     """
     h = fp[HORIZON]
     n_groups = len(shapes)
-    for g in range(n_groups):
-        for b in range(na):
-            in_region[g, b] = _inside(shapes[g], pa[b, 0] - refs[g, 0], pa[b, 1] - refs[g, 1], tol)
     _grid_build(pa, na, h, cs, cursor, order, geom)
+    xs, ys = sorted_xy[0], sorted_xy[1]
+    for s in range(na):
+        b = order[s]
+        xs[s], ys[s] = pa[b, 0], pa[b, 1]
+    for g in range(n_groups):
+        for s in range(na):
+            in_region[g, s] = _inside(shapes[g], xs[s] - refs[g, 0], ys[s] - refs[g, 1], tol)
     h2 = h * h
     ny = int(geom[4])
     alpha = min(1.0, dt / fp[RANGE_TAU])
@@ -664,19 +727,17 @@ def _adaptive_ranges(fp: FloatArray, pa: FloatArray, na: int, grp: IntArray, sha
     for a in range(na):
         g = grp[a]
         x, y = pa[a, 0], pa[a, 1]
-        count = 1.0 if in_region[g, a] else 0.0
+        mine = in_region[g]
+        n_in = 0
         cx_lo, cx_hi, cy_lo, cy_hi = _cell_span(x, y, geom)
         for cx in range(cx_lo, cx_hi + 1):
-            for c in range(cx * ny + cy_lo, cx * ny + cy_hi + 1):
-                for s in range(cs[c], cs[c + 1]):
-                    b = order[s]
-                    if b == a or not in_region[g, b]:
-                        continue
-                    dx, dy = x - pa[b, 0], y - pa[b, 1]
-                    if dx * dx + dy * dy <= h2:
-                        count += 1.0
+            for s in range(cs[cx * ny + cy_lo], cs[cx * ny + cy_hi + 1]):
+                dx, dy = x - xs[s], y - ys[s]
+                if dx * dx + dy * dy <= h2:
+                    n_in += mine[s]
+        count = float(n_in)
         inside = _disc_inside_count(shapes[g], x, y, refs[g], hdisc, h, tol)
-        area = fp[PI_H2] * (inside / len(hdisc))
+        area = fp[PI_H2] * (inside / hdisc.shape[1])
         if count > 0 and area > 0:
             target = fp[RANGE_FACTOR] * np.sqrt(2.0 * area / (sqrt3 * max(count, 1.0)))
         else:
@@ -725,7 +786,8 @@ def _network_kernel(fp: FloatArray, ip: IntArray, idx: IntArray, grp: IntArray, 
                     refs: FloatArray, vrefs: FloatArray, hdisc: FloatArray, tol: float, lev_nb: FloatArray,
                     lev_tr: FloatArray, weights: FloatArray, dt: float,
                     wf: FloatArray, wi: IntArray, geoms: FloatArray, cs: IntArray, cursor: IntArray,
-                    factors: FloatArray, phi: FloatArray, in_region: NDArray[np.bool_], defer: bool,
+                    factors: FloatArray, phi: FloatArray, sorted_xy: FloatArray, in_region: IntArray,
+                    defer: bool,
                     saved: FloatArray, norm_prev: FloatArray, u: FloatArray, e_s: FloatArray,
                     f_hat: FloatArray, degree: FloatArray, norm: FloatArray, pair_i: IntArray,
                     pair_j: IntArray, out_ranges: FloatArray, new_ranges: FloatArray) -> None:
@@ -740,7 +802,7 @@ def _network_kernel(fp: FloatArray, ip: IntArray, idx: IntArray, grp: IntArray, 
         out_ranges[idx[a]] = ra[a]
     if ip[ADAPTIVE] != 0 and na:
         _adaptive_ranges(fp, pa, na, grp, shapes, refs, ra, hdisc, tol, dt, geoms[2], cs, cursor,
-                         wi[0], in_region, idx, new_ranges)
+                         wi[0], sorted_xy, in_region, idx, new_ranges)
 
 
 # --- Python side: packing, workspace, the public step ----------------------------------------------------
@@ -768,7 +830,7 @@ def _packed_params(params: ctl.ControllerParams) -> tuple[FloatArray, IntArray, 
         p.shape_mode == "velocity", p.apf_mode == "velocity", p.network)
     lev_nb = np.asarray(p.rbf_neighbor_levels, dtype=np.float64)
     lev_tr = np.asarray(p.rbf_tracking_levels, dtype=np.float64)
-    hdisc = h * ctl._DISC  # the reference's points, scaled as it scales them
+    hdisc = np.ascontiguousarray((h * ctl._DISC).T)  # the reference's points, scaled as it does; (2, K)
     for arr in (fp, ip, lev_nb, lev_tr, hdisc):
         arr.flags.writeable = False
     return fp, ip, lev_nb, lev_tr, hdisc
@@ -780,9 +842,11 @@ def _shape_row(shape: regions.Shape, scale: regions.ObjectiveScale) -> tuple[flo
     s_out, s_in = regions._scales(shape, scale)
     u_out, u_in = regions._scales(shape, "unit_gradient")  # the boundary images' scaling
     rotated = shape.angle != 0.0
+    hole = shape.has_hole
     return (shape.a, shape.b, shape.a_in, shape.b_in, float(np.cos(shape.angle)),
-            float(np.sin(shape.angle)), float(rotated), s_out, s_in, float(shape.has_hole), shape.size,
-            u_out, u_in)
+            float(np.sin(shape.angle)), float(rotated), s_out, s_in, float(hole), shape.size,
+            u_out, u_in, 1.0 / shape.a, 1.0 / shape.b, 1.0 / shape.a_in if hole else 0.0,
+            1.0 / shape.b_in if hole else 0.0)
 
 
 class _Workspace:
@@ -799,7 +863,8 @@ class _Workspace:
         self.cursor_o = np.zeros(cap, dtype=np.int64)
         self.factors = np.zeros((4, n_factors))
         self.phi = np.zeros(n_centres)
-        self.in_region = np.zeros((n_groups, n), dtype=np.bool_)
+        self.sorted_xy = np.zeros((2, n))  # positions in the order of the horizon's cells
+        self.in_region = np.zeros((n_groups, n), dtype=np.int64)  # 1: in the group's region, same order
         # the deferred update's own buffers (it runs beside the next physics steps)
         self.saved = np.zeros((n, 6))  # e_iv, e_ivr, drive of each active robot
         self.norm_prev = np.zeros(n)  # ||Phi_i||^2 of the weights the deferred update will leave
@@ -909,8 +974,8 @@ def _step(params: ctl.ControllerParams, state: ctl.ControllerState, obs: ctl.Obs
     new_ranges = ranges_all.copy()
     _network_kernel(fp, ip, idx, grp, shapes, refs, vrefs, hdisc, ctl.DENSITY_TOLERANCE, lev_nb, lev_tr,
                     new_weights, float(dt), ws.wf, ws.wi, ws.geoms, ws.cs, ws.cursor, ws.factors,
-                    ws.phi, ws.in_region, defer, ws.saved, ws.norm_prev, u, e_s, f_hat, degree, norm,
-                    pair_i, pair_j, out_ranges, new_ranges)
+                    ws.phi, ws.sorted_xy, ws.in_region, defer, ws.saved, ws.norm_prev, u, e_s, f_hat,
+                    degree, norm, pair_i, pair_j, out_ranges, new_ranges)
     if defer:
         ws.norm_prev[idx] = norm[idx]
         decay = 1.0 - float(dt) * params.gamma * params.k_F
