@@ -68,49 +68,49 @@ _INSIDE_MARGIN = 1e-9  # normalised level margin of the whole-disc shortcut in t
 
 
 @njit(**_JIT)
-def _frame(sh: FloatArray, x: float, y: float) -> tuple[float, float]:
+def _frame(sh: FloatArray, g: int, x: float, y: float) -> tuple[float, float]:
     """World offset p - p_r -> offset in the region's axes (regions._region_frame)."""
-    if sh[SROT] != 0.0:
-        return sh[SCOS] * x + sh[SSIN] * y, -sh[SSIN] * x + sh[SCOS] * y
+    if sh[g, SROT] != 0.0:
+        return sh[g, SCOS] * x + sh[g, SSIN] * y, -sh[g, SSIN] * x + sh[g, SCOS] * y
     return x, y
 
 
 @njit(**_JIT)
-def _to_world(sh: FloatArray, x: float, y: float) -> tuple[float, float]:
-    if sh[SROT] != 0.0:
-        return sh[SCOS] * x - sh[SSIN] * y, sh[SSIN] * x + sh[SCOS] * y
+def _to_world(sh: FloatArray, g: int, x: float, y: float) -> tuple[float, float]:
+    if sh[g, SROT] != 0.0:
+        return sh[g, SCOS] * x - sh[g, SSIN] * y, sh[g, SSIN] * x + sh[g, SCOS] * y
     return x, y
 
 
 @njit(**_JIT)
-def _region_gradient(sh: FloatArray, x: float, y: float, s_out: float,
+def _region_gradient(sh: FloatArray, g: int, x: float, y: float, s_out: float,
                      s_in: float) -> tuple[float, float, float, float, float, float]:
     """Objectives g_m (eq. 3, 8) and their world gradients at rel = (x, y), scaled by s_out, s_in.
 
     Returns (g_out, gx_out, gy_out, g_in, gx_in, gy_in); the hole's terms are 0 without a hole.
     """
-    qx, qy = _frame(sh, x, y)
-    a, b = sh[SA], sh[SB]
+    qx, qy = _frame(sh, g, x, y)
+    a, b = sh[g, SA], sh[g, SB]
     qa, qb = qx / a, qy / b
     g0 = 0.5 * s_out * (qa * qa + qb * qb - 1.0)
-    gx0, gy0 = _to_world(sh, s_out * (qa / a), s_out * (qb / b))
+    gx0, gy0 = _to_world(sh, g, s_out * (qa / a), s_out * (qb / b))
     g1 = gx1 = gy1 = 0.0
-    if sh[SHOLE] != 0.0:
-        ai, bi = sh[SA_IN], sh[SB_IN]
+    if sh[g, SHOLE] != 0.0:
+        ai, bi = sh[g, SA_IN], sh[g, SB_IN]
         ia, ib = qx / ai, qy / bi
         g1 = 0.5 * s_in * (1.0 - ia * ia - ib * ib)
-        gx1, gy1 = _to_world(sh, -s_in * (ia / ai), -s_in * (ib / bi))
+        gx1, gy1 = _to_world(sh, g, -s_in * (ia / ai), -s_in * (ib / bi))
     return g0, gx0, gy0, g1, gx1, gy1
 
 
 @njit(**_JIT)
-def _levels(sh: FloatArray, x: float, y: float) -> tuple[float, float]:
+def _levels(sh: FloatArray, g: int, x: float, y: float) -> tuple[float, float]:
     """Normalised levels rho_out, rho_in (regions.normalized_level); rho_in = inf without a hole."""
-    qx, qy = _frame(sh, x, y)
-    rho_out = np.hypot(qx / sh[SA], qy / sh[SB])
+    qx, qy = _frame(sh, g, x, y)
+    rho_out = np.hypot(qx / sh[g, SA], qy / sh[g, SB])
     rho_in = np.inf
-    if sh[SHOLE] != 0.0:
-        rho_in = np.hypot(qx / sh[SA_IN], qy / sh[SB_IN])
+    if sh[g, SHOLE] != 0.0:
+        rho_in = np.hypot(qx / sh[g, SA_IN], qy / sh[g, SB_IN])
     return rho_out, rho_in
 
 
@@ -132,12 +132,12 @@ def _level_within(u: float, w: float, limit: float, below: bool) -> bool:
 
 
 @njit(**_JIT)
-def _inside(sh: FloatArray, x: float, y: float, tol: float) -> bool:
+def _inside(sh: FloatArray, g: int, x: float, y: float, tol: float) -> bool:
     """regions.inside: in the region grown by ``tol`` (a fraction of its size)."""
-    qx, qy = _frame(sh, x, y)
-    if not _level_within(qx / sh[SA], qy / sh[SB], 1.0 + tol, True):
+    qx, qy = _frame(sh, g, x, y)
+    if not _level_within(qx / sh[g, SA], qy / sh[g, SB], 1.0 + tol, True):
         return False
-    return sh[SHOLE] == 0.0 or _level_within(qx / sh[SA_IN], qy / sh[SB_IN], 1.0 - tol, False)
+    return sh[g, SHOLE] == 0.0 or _level_within(qx / sh[g, SA_IN], qy / sh[g, SB_IN], 1.0 - tol, False)
 
 
 @njit(**_JIT)
@@ -228,19 +228,19 @@ def _cell_span(x: float, y: float, geom: FloatArray) -> tuple[int, int, int, int
 
 
 @njit(**_JIT)
-def _image_push(fp: FloatArray, sh: FloatArray, x: float, y: float, d_i: float,
+def _image_push(fp: FloatArray, sh: FloatArray, g: int, x: float, y: float, d_i: float,
                 c_i: float) -> tuple[float, float]:
     """controller.boundary_image_push for one robot at rel = (x, y): its mirror images' APF push."""
-    _, gx0, gy0, _, gx1, gy1 = _region_gradient(sh, x, y, sh[U_OUT], sh[U_IN])
-    rho_out, rho_in = _levels(sh, x, y)
+    _, gx0, gy0, _, gx1, gy1 = _region_gradient(sh, g, x, y, sh[g, U_OUT], sh[g, U_IN])
+    rho_out, rho_in = _levels(sh, g, x, y)
     dist = np.hypot(x, y)
     px = py = 0.0
-    for m in range(2 if sh[SHOLE] != 0.0 else 1):
+    for m in range(2 if sh[g, SHOLE] != 0.0 else 1):
         if m == 0:
-            gap = (1.0 - rho_out) * (dist / max(rho_out, 1e-300) if rho_out > 1e-12 else sh[SSIZE])
+            gap = (1.0 - rho_out) * (dist / max(rho_out, 1e-300) if rho_out > 1e-12 else sh[g, SSIZE])
             gx, gy = gx0, gy0
         else:
-            fallback = min(sh[SA_IN], sh[SB_IN])
+            fallback = min(sh[g, SA_IN], sh[g, SB_IN])
             gap = (rho_in - 1.0) * (dist / max(rho_in, 1e-300) if rho_in > 1e-12 else fallback)
             gx, gy = gx1, gy1
         gn = max(np.sqrt(gx * gx + gy * gy), 1e-12)
@@ -278,14 +278,14 @@ def _pass1(fp: FloatArray, ip: IntArray, pa: FloatArray, na: int, grp: IntArray,
     n_pairs = 0
     for a in range(na):
         g = grp[a]
-        sh = shapes[g]
+        sh = shapes  # rows indexed sh[g, column]: slicing out a row per robot costs an incref
         x, y = pa[a, 0], pa[a, 1]
         relx, rely = x - refs[g, 0], y - refs[g, 1]
         # eq. (5)-(7): -k_g grad G_i, bounded
-        g0, gx0, gy0, g1, gx1, gy1 = _region_gradient(sh, relx, rely, sh[S_OUT], sh[S_IN])
+        g0, gx0, gy0, g1, gx1, gy1 = _region_gradient(sh, g, relx, rely, sh[g, S_OUT], sh[g, S_IN])
         pgx = max(0.0, g0) * gx0
         pgy = max(0.0, g0) * gy0
-        if sh[SHOLE] != 0.0:
+        if sh[g, SHOLE] != 0.0:
             pgx += max(0.0, g1) * gx1
             pgy += max(0.0, g1) * gy1
         bound = fp[SHAPE_SPEED_MAX] if shape_velocity else fp[SHAPE_ACCEL_MAX]
@@ -324,7 +324,7 @@ def _pass1(fp: FloatArray, ip: IntArray, pa: FloatArray, na: int, grp: IntArray,
                         ux += mag * dx
                         uy += mag * dy
         if adaptive and ip[IMAGES] != 0:
-            px, py = _image_push(fp, sh, relx, rely, d_a, c_a)
+            px, py = _image_push(fp, sh, g, relx, rely, d_a, c_a)
             ux += px
             uy += py
         # the inert bodies it sees (not neighbours), bounded in both range modes
@@ -374,23 +374,26 @@ def _pass1(fp: FloatArray, ip: IntArray, pa: FloatArray, na: int, grp: IntArray,
 
 
 @njit(**_JIT)
-def _axis_basis(mu: float, levels: FloatArray, w2: float, out: FloatArray) -> None:
-    """exp(-(mu - level)^2 / eta^2) for each level of one axis of the centre grid (eq. 19)."""
+def _axis_basis(mu: float, levels: FloatArray, w2: float, out: FloatArray, row: int) -> None:
+    """out[row, k] = exp(-(mu - level_k)^2 / eta^2) for each level of one axis of the centre grid
+    (eq. 19)."""
     for k in range(len(levels)):
         t = mu - levels[k]
-        out[k] = np.exp(-(t * t) / w2)
+        out[row, k] = np.exp(-(t * t) / w2)
 
 
 _SUMS = {**_JIT, "fastmath": {"reassoc", "nsz"}}  # reductions only: their order is free, to rounding
+# The network's helpers take the weights (N, 2, n) and a robot's index, not the robot's (2, n)
+# slice: in numba each slice made in a loop costs an incref and a decref (atomic), about 20 ns.
 
 
 @njit(**_SUMS)
-def _dot2(w: FloatArray, phi: FloatArray, n: int) -> tuple[float, float]:
-    """Phi^T phi for one robot's weights (2, n), in vector lanes."""
+def _dot2(w: FloatArray, i: int, phi: FloatArray, n: int) -> tuple[float, float]:
+    """Phi^T phi for robot i's weights w[i] (2, n), in vector lanes."""
     fx = fy = 0.0
     for k in range(n):
-        fx += w[0, k] * phi[k]
-        fy += w[1, k] * phi[k]
+        fx += w[i, 0, k] * phi[k]
+        fy += w[i, 1, k] * phi[k]
     return fx, fy
 
 
@@ -403,10 +406,10 @@ def _sum_sq(x: FloatArray, n: int) -> float:
 
 
 @njit(**_SUMS)
-def _norm_sq(w: FloatArray, n: int) -> float:
+def _norm_sq(w: FloatArray, i: int, n: int) -> float:
     total = 0.0
     for k in range(n):
-        total += w[0, k] * w[0, k] + w[1, k] * w[1, k]
+        total += w[i, 0, k] * w[i, 0, k] + w[i, 1, k] * w[i, 1, k]
     return total
 
 
@@ -426,8 +429,9 @@ def _basis(f: FloatArray, phi: FloatArray, nb: int, nt: int) -> int:
 
 
 @njit(**_SUMS)
-def _update(w: FloatArray, phi: FloatArray, k: int, drive0: float, drive1: float, decay: float) -> float:
-    """Phi <- decay Phi + phi (x) drive in place, eq. (21); returns ||Phi_new||^2.
+def _update(w: FloatArray, i: int, phi: FloatArray, k: int, drive0: float, drive1: float,
+            decay: float) -> float:
+    """Phi_i <- decay Phi_i + phi (x) drive in place, eq. (21); returns ||Phi_i,new||^2.
 
     The step and the deferred update both take this routine, so their new weights are the same
     bits; the update itself is the reference's arithmetic (a product, a product, a sum: no fused
@@ -435,32 +439,31 @@ def _update(w: FloatArray, phi: FloatArray, k: int, drive0: float, drive1: float
     loop vectorises: with a separate output array that may be the input, the compiler's overlap
     check fails for in-place calls and the loop ran scalar (350 against 180 ns per robot).
     """
-    r0, r1 = w[0], w[1]
     total = 0.0
     for c in range(k):
-        x = r0[c] * decay + drive0 * phi[c]
-        r0[c] = x
+        x = w[i, 0, c] * decay + drive0 * phi[c]
+        w[i, 0, c] = x
         total += x * x
     for c in range(k):
-        x = r1[c] * decay + drive1 * phi[c]
-        r1[c] = x
+        x = w[i, 1, c] * decay + drive1 * phi[c]
+        w[i, 1, c] = x
         total += x * x
     return total
 
 
 @njit(**_JIT)
-def _network(w: FloatArray, f: FloatArray, phi: FloatArray, nb: int, nt: int, drive0: float,
+def _network(w: FloatArray, i: int, f: FloatArray, phi: FloatArray, nb: int, nt: int, drive0: float,
              drive1: float, decay: float) -> tuple[float, float, float]:
-    """f_hat = Phi^T phi (eq. 20), then Phi <- decay Phi + phi (x) drive (eq. 21), for one robot.
+    """f_hat = Phi_i^T phi (eq. 20), then Phi_i <- decay Phi_i + phi (x) drive (eq. 21), for robot i.
 
-    ``w`` is its weights (2, n), updated in place; ``f`` the per-axis factors (4, max levels);
-    ``phi`` a buffer (n,) for the basis. Only the sums' order differs from the reference. The
-    robot's 2 n weights are read from memory once (the update finds them in cache). Returns
-    (f_hat_x, f_hat_y, ||Phi_new||^2).
+    ``w`` is the weights (N, 2, n), robot i's updated in place; ``f`` the per-axis factors (4, max
+    levels); ``phi`` a buffer (n,) for the basis. Only the sums' order differs from the reference.
+    The robot's 2 n weights are read from memory once (the update finds them in cache). Returns
+    (f_hat_x, f_hat_y, ||Phi_i,new||^2).
     """
     k = _basis(f, phi, nb, nt)
-    fx, fy = _dot2(w, phi, k)
-    return fx, fy, _update(w, phi, k, drive0, drive1, decay)
+    fx, fy = _dot2(w, i, phi, k)
+    return fx, fy, _update(w, i, phi, k, drive0, drive1, decay)
 
 
 @njit(**_JIT)
@@ -471,12 +474,12 @@ def _deferred_update(weights: FloatArray, idx: IntArray, na: int, saved: FloatAr
     update as the fused step, from the errors and drives it saved (saved[a] = e_iv, e_ivr, drive)."""
     nb, nt = len(lev_nb), len(lev_tr)
     for a in range(na):
-        _axis_basis(saved[a, 0], lev_nb, w2, factors[0])
-        _axis_basis(saved[a, 1], lev_nb, w2, factors[1])
-        _axis_basis(saved[a, 2], lev_tr, w2, factors[2])
-        _axis_basis(saved[a, 3], lev_tr, w2, factors[3])
+        _axis_basis(saved[a, 0], lev_nb, w2, factors, 0)
+        _axis_basis(saved[a, 1], lev_nb, w2, factors, 1)
+        _axis_basis(saved[a, 2], lev_tr, w2, factors, 2)
+        _axis_basis(saved[a, 3], lev_tr, w2, factors, 3)
         k = _basis(factors, phi, nb, nt)
-        _update(weights[idx[a]], phi, k, saved[a, 4], saved[a, 5], decay)
+        _update(weights, idx[a], phi, k, saved[a, 4], saved[a, 5], decay)
 
 
 @njit(**_JIT)
@@ -562,25 +565,25 @@ def _pass2(fp: FloatArray, ip: IntArray, pa: FloatArray, va: FloatArray, idx: In
         ux, uy = ux + apf[a, 0], uy + apf[a, 1]
         i = idx[a]
         if ip[NETWORK] != 0:
-            _axis_basis(evx, lev_nb, w2, factors[0])  # mu = (e_iv, e_ivr), eq. (18)
-            _axis_basis(evy, lev_nb, w2, factors[1])
-            _axis_basis(evrx, lev_tr, w2, factors[2])
-            _axis_basis(evry, lev_tr, w2, factors[3])
+            _axis_basis(evx, lev_nb, w2, factors, 0)  # mu = (e_iv, e_ivr), eq. (18)
+            _axis_basis(evy, lev_nb, w2, factors, 1)
+            _axis_basis(evrx, lev_tr, w2, factors, 2)
+            _axis_basis(evry, lev_tr, w2, factors, 3)
             scale = degree + fp[BETA]
             d0, d1 = dtg * esx * scale, dtg * esy * scale
             if defer:
                 k = _basis(factors, phi, nb, nt)
-                fx, fy = _dot2(weights[i], phi, k)
+                fx, fy = _dot2(weights, i, phi, k)
                 norm = (decay * decay * norm_prev[i] + 2.0 * decay * (d0 * fx + d1 * fy)
                         + (d0 * d0 + d1 * d1) * _sum_sq(phi, k))
                 saved[a, 0], saved[a, 1], saved[a, 2], saved[a, 3] = evx, evy, evrx, evry
                 saved[a, 4], saved[a, 5] = d0, d1
             else:
-                fx, fy, norm = _network(weights[i], factors, phi, nb, nt, d0, d1, decay)
+                fx, fy, norm = _network(weights, i, factors, phi, nb, nt, d0, d1, decay)
             ux, uy = ux - fx, uy - fy
             fh_out[i, 0], fh_out[i, 1] = fx, fy
         else:
-            norm = _norm_sq(weights[i], weights.shape[2])
+            norm = _norm_sq(weights, i, weights.shape[2])
         u_out[i, 0], u_out[i, 1] = ux, uy
         es_out[i, 0], es_out[i, 1] = esx, esy
         deg_out[i] = degree
@@ -591,18 +594,18 @@ def _pass2(fp: FloatArray, ip: IntArray, pa: FloatArray, va: FloatArray, idx: In
 
 
 @njit(**_JIT)
-def _disc_inside_count(sh: FloatArray, x: float, y: float, ref: FloatArray, hdisc: FloatArray,
+def _disc_inside_count(sh: FloatArray, g: int, x: float, y: float, refs: FloatArray, hdisc: FloatArray,
                        h: float, tol: float) -> int:
     """How many of the sensing disc's points (p + h disc_k - p_r, ``hdisc`` (2, K)) lie in the
     grown region: decided from the centre where it can be (:func:`_disc_shortcut`), else point by
     point (:func:`_disc_points`).
     """
-    count = _disc_shortcut(sh, x, y, ref, h, tol, hdisc.shape[1])
-    return count if count >= 0 else _disc_points(sh, x, y, ref, hdisc, tol)
+    count = _disc_shortcut(sh, g, x, y, refs, h, tol, hdisc.shape[1])
+    return count if count >= 0 else _disc_points(sh, g, x, y, refs, hdisc, tol)
 
 
 @njit(**_JIT)
-def _disc_shortcut(sh: FloatArray, x: float, y: float, ref: FloatArray, h: float, tol: float,
+def _disc_shortcut(sh: FloatArray, g: int, x: float, y: float, refs: FloatArray, h: float, tol: float,
                    k_pts: int) -> int:
     """0 or ``k_pts`` for a disc wholly outside or wholly inside the grown region, else -1.
 
@@ -611,21 +614,21 @@ def _disc_shortcut(sh: FloatArray, x: float, y: float, ref: FloatArray, h: float
     centre's squared levels against squared limits, without a hypot or a division; the margin is
     far wider than the two forms' rounding apart.
     """
-    hole = sh[SHOLE] != 0.0
+    hole = sh[g, SHOLE] != 0.0
     lo, hi = 1.0 - tol, 1.0 + tol
     m = _INSIDE_MARGIN
-    qx, qy = _frame(sh, x - ref[0], y - ref[1])
-    u, w = qx * sh[IA], qy * sh[IB]
+    qx, qy = _frame(sh, g, x - refs[g, 0], y - refs[g, 1])
+    u, w = qx * sh[g, IA], qy * sh[g, IB]
     r2 = u * u + w * w
-    spread_out = h * max(sh[IA], sh[IB])
+    spread_out = h * max(sh[g, IA], sh[g, IB])
     far = hi + m + spread_out
     if r2 > far * far:
         return 0
     q2 = spread_in = 0.0
     if hole:
-        u, w = qx * sh[IA_IN], qy * sh[IB_IN]
+        u, w = qx * sh[g, IA_IN], qy * sh[g, IB_IN]
         q2 = u * u + w * w
-        spread_in = h * max(sh[IA_IN], sh[IB_IN])
+        spread_in = h * max(sh[g, IA_IN], sh[g, IB_IN])
         deep = lo - m - spread_in
         if deep > 0.0 and q2 < deep * deep:
             return 0
@@ -637,20 +640,20 @@ def _disc_shortcut(sh: FloatArray, x: float, y: float, ref: FloatArray, h: float
 
 
 @njit(**_JIT)
-def _disc_points(sh: FloatArray, x: float, y: float, ref: FloatArray, hdisc: FloatArray,
+def _disc_points(sh: FloatArray, g: int, x: float, y: float, refs: FloatArray, hdisc: FloatArray,
                  tol: float) -> int:
     """How many of the points p + h disc_k - p_r lie in the grown region, each tested."""
     k_pts = hdisc.shape[1]
-    hole = sh[SHOLE] != 0.0
+    hole = sh[g, SHOLE] != 0.0
     lo, hi = 1.0 - tol, 1.0 + tol
     # Each point by its squared level in a cheaper form (offsets from the centre, reciprocals),
     # branch-free so that the loop vectorises; a point within a sliver of 1e-9 of either limit, far
     # wider than the two forms' rounding apart, is unsure, and a disc with one is tested again
     # point by point, its unsure points exactly as the reference tests them.
-    cx, cy = x - ref[0], y - ref[1]
-    rot = sh[SROT] != 0.0
-    cs, sn = sh[SCOS], sh[SSIN]
-    ia, ib, iai, ibi = sh[IA], sh[IB], sh[IA_IN], sh[IB_IN]
+    cx, cy = x - refs[g, 0], y - refs[g, 1]
+    rot = sh[g, SROT] != 0.0
+    cs, sn = sh[g, SCOS], sh[g, SSIN]
+    ia, ib, iai, ibi = sh[g, IA], sh[g, IB], sh[g, IA_IN], sh[g, IB_IN]
     out_lo, out_hi = hi * hi * (1.0 - 1e-9), hi * hi * (1.0 + 1e-9)
     in_lo, in_hi = lo * lo * (1.0 - 1e-9), lo * lo * (1.0 + 1e-9)
     count = 0
@@ -688,7 +691,7 @@ def _disc_points(sh: FloatArray, x: float, y: float, ref: FloatArray, hdisc: Flo
             if r2 < in_lo:
                 continue
             sure = r2 > in_hi
-        if sure or _inside(sh, (x + hdisc[0, k]) - ref[0], (y + hdisc[1, k]) - ref[1], tol):
+        if sure or _inside(sh, g, (x + hdisc[0, k]) - refs[g, 0], (y + hdisc[1, k]) - refs[g, 1], tol):
             count += 1
     return count
 
@@ -719,7 +722,7 @@ def _adaptive_ranges(fp: FloatArray, pa: FloatArray, na: int, grp: IntArray, sha
         xs[s], ys[s] = pa[b, 0], pa[b, 1]
     for g in range(n_groups):
         for s in range(na):
-            in_region[g, s] = _inside(shapes[g], xs[s] - refs[g, 0], ys[s] - refs[g, 1], tol)
+            in_region[g, s] = _inside(shapes, g, xs[s] - refs[g, 0], ys[s] - refs[g, 1], tol)
     h2 = h * h
     ny = int(geom[4])
     alpha = min(1.0, dt / fp[RANGE_TAU])
@@ -727,16 +730,15 @@ def _adaptive_ranges(fp: FloatArray, pa: FloatArray, na: int, grp: IntArray, sha
     for a in range(na):
         g = grp[a]
         x, y = pa[a, 0], pa[a, 1]
-        mine = in_region[g]
         n_in = 0
         cx_lo, cx_hi, cy_lo, cy_hi = _cell_span(x, y, geom)
         for cx in range(cx_lo, cx_hi + 1):
             for s in range(cs[cx * ny + cy_lo], cs[cx * ny + cy_hi + 1]):
                 dx, dy = x - xs[s], y - ys[s]
                 if dx * dx + dy * dy <= h2:
-                    n_in += mine[s]
+                    n_in += in_region[g, s]
         count = float(n_in)
-        inside = _disc_inside_count(shapes[g], x, y, refs[g], hdisc, h, tol)
+        inside = _disc_inside_count(shapes, g, x, y, refs, hdisc, h, tol)
         area = fp[PI_H2] * (inside / hdisc.shape[1])
         if count > 0 and area > 0:
             target = fp[RANGE_FACTOR] * np.sqrt(2.0 * area / (sqrt3 * max(count, 1.0)))
