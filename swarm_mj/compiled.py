@@ -838,6 +838,29 @@ def _packed_params(params: ctl.ControllerParams) -> tuple[FloatArray, IntArray, 
     return fp, ip, lev_nb, lev_tr, hdisc
 
 
+@functools.lru_cache(maxsize=64)
+def _shape_table(shapes: tuple[regions.Shape, ...], scale: regions.ObjectiveScale) -> FloatArray:
+    """The groups' shape rows (G, 17), read-only."""
+    table = np.array([_shape_row(sh, scale) for sh in shapes], dtype=np.float64).reshape(len(shapes), -1)
+    table.flags.writeable = False
+    return table
+
+
+class _Last:
+    """The last params and shapes a step was given and what was packed from them.
+
+    A step loop passes the same params object (and mostly the same shape objects) every control
+    step: an identity test costs about 0.05 us, hashing a frozen dataclass of 30 fields for the
+    lru_cache about 1 us.
+    """
+
+    params: object = None
+    packed: tuple[FloatArray, IntArray, FloatArray, FloatArray, FloatArray] | None = None
+    shape: object = None
+    scale: object = None
+    table: FloatArray | None = None
+
+
 @functools.lru_cache(maxsize=256)
 def _shape_row(shape: regions.Shape, scale: regions.ObjectiveScale) -> tuple[float, ...]:
     """One group's region: radii, rotation (cos, sin as regions computes them), objective scales."""
@@ -867,6 +890,9 @@ class _Workspace:
         self.phi = np.zeros(n_centres)
         self.sorted_xy = np.zeros((2, n))  # positions in the order of the horizon's cells
         self.in_region = np.zeros((n_groups, n), dtype=np.int64)  # 1: in the group's region, same order
+        # (the kernels only read these two; writeable, so that numba compiles one type for them)
+        self.one_group = np.zeros(n, dtype=np.int64)  # every robot's group with one region
+        self.no_bodies = np.zeros((0, 2))
         # the deferred update's own buffers (it runs beside the next physics steps)
         self.saved = np.zeros((n, 6))  # e_iv, e_ivr, drive of each active robot
         self.norm_prev = np.zeros(n)  # ||Phi_i||^2 of the weights the deferred update will leave
@@ -880,19 +906,20 @@ def _workspace(n: int, n_groups: int, n_factors: int, n_centres: int) -> _Worksp
     return _Workspace(n, n_groups, n_factors, n_centres)
 
 
-def _check_shapes(params: ctl.ControllerParams, state: ctl.ControllerState, obs: ctl.Observation,
-                  pos: FloatArray, vel: FloatArray, grp: IntArray, refs: FloatArray, vrefs: FloatArray,
+def _check_shapes(state: ctl.ControllerState, obs: ctl.Observation, pos: FloatArray, vel: FloatArray,
+                  centres: int, grp: IntArray | None, refs: FloatArray, vrefs: FloatArray,
                   ranges: FloatArray, n_groups: int) -> None:
-    """What numpy's indexing would refuse, refused before the kernels (which do not bounds-check)."""
+    """What numpy's indexing would refuse, refused before the kernels (which do not bounds-check).
+
+    ``grp`` is the active robots' groups, None for one region."""
     n = len(pos)
-    centres = len(params.rbf_neighbor_levels) ** 2 * len(params.rbf_tracking_levels) ** 2
     if (pos.shape != (n, 2) or vel.shape != (n, 2) or np.shape(obs.active) != (n,)
             or state.weights.shape != (n, centres, 2) or ranges.shape != (n,)
             or (obs.obstacle is not None and np.shape(obs.obstacle) != (n,))):
         raise ValueError(f"compiled.step: inconsistent shapes for {n} robots and {centres} RBF centres")
     if refs.shape != (n_groups, 2) or vrefs.shape != (n_groups, 2):
         raise ValueError(f"compiled.step: {n_groups} region(s) but references of shape {refs.shape}")
-    if len(grp) and (grp.min() < 0 or grp.max() >= n_groups):
+    if grp is not None and len(grp) and (grp.min() < 0 or grp.max() >= n_groups):
         raise IndexError(f"compiled.step: group index out of range for {n_groups} region(s)")
 
 
@@ -937,7 +964,10 @@ def compilable(state: ctl.ControllerState, obs: ctl.Observation) -> bool:
 
 def _step(params: ctl.ControllerParams, state: ctl.ControllerState, obs: ctl.Observation, dt: float,
           in_place: bool, defer: bool) -> tuple[ctl.ControlOutput, ctl.ControllerState]:
-    fp, ip, lev_nb, lev_tr, hdisc = _packed_params(params)
+    if params is not _Last.params:
+        _Last.packed, _Last.params = _packed_params(params), params
+    assert _Last.packed is not None
+    fp, ip, lev_nb, lev_tr, hdisc = _Last.packed
     pos = np.ascontiguousarray(obs.positions, dtype=np.float64)
     vel = np.ascontiguousarray(obs.velocities, dtype=np.float64)
     n = len(pos)
@@ -945,22 +975,28 @@ def _step(params: ctl.ControllerParams, state: ctl.ControllerState, obs: ctl.Obs
     if obs.group is None:
         assert isinstance(obs.shape, regions.Shape)
         shape_list: tuple[regions.Shape, ...] = (obs.shape,)
-        grp = np.zeros(len(idx), dtype=np.int64)
+        grp = None
     else:
         assert not isinstance(obs.shape, regions.Shape)
         shape_list = tuple(obs.shape)
         grp = np.asarray(obs.group, dtype=np.int64)[idx]
-    shapes = np.array([_shape_row(s, params.objective_scale) for s in shape_list], dtype=np.float64)
+    if obs.shape is not _Last.shape or params.objective_scale is not _Last.scale or _Last.table is None:
+        _Last.table = _shape_table(shape_list, params.objective_scale)
+        _Last.shape, _Last.scale = obs.shape, params.objective_scale
+    shapes = _Last.table
     refs = np.asarray(obs.ref_position, dtype=np.float64).reshape(-1, 2)
     vrefs = np.asarray(obs.ref_velocity, dtype=np.float64).reshape(-1, 2)
     ranges_all = (np.asarray(state.ranges, dtype=np.float64) if state.ranges is not None
                   else np.full(n, params.detection_range))
+    n_factors, centres = max(len(lev_nb), len(lev_tr)), len(lev_nb) ** 2 * len(lev_tr) ** 2
+    _check_shapes(state, obs, pos, vel, centres, grp, refs, vrefs, ranges_all, len(shape_list))
+    ws = _workspace(n, len(shape_list), n_factors, centres)
+    if grp is None:
+        grp = ws.one_group[: len(idx)]
     if obs.obstacle is not None and obs.obstacle.any():
         obst = np.ascontiguousarray(pos[obs.obstacle])
     else:
-        obst = np.zeros((0, 2))
-    _check_shapes(params, state, obs, pos, vel, grp, refs, vrefs, ranges_all, len(shape_list))
-    ws = _workspace(n, len(shape_list), max(len(lev_nb), len(lev_tr)), len(lev_nb) ** 2 * len(lev_tr) ** 2)
+        obst = ws.no_bodies
     weights = state.weights.transpose(0, 2, 1)  # (N, 2, n): contiguous rows for initial_state's layout
     if defer and ws.norm_of is not state.weights:  # first deferred step on these weights
         ws.norm_prev[:] = np.einsum("ijk,ijk->i", weights, weights)
@@ -970,8 +1006,8 @@ def _step(params: ctl.ControllerParams, state: ctl.ControllerState, obs: ctl.Obs
     new_weights = weights if (not params.network or in_place) else weights.copy(order="K")
     n_pairs = _law_kernel(fp, ip, pos, vel, idx, grp, shapes, refs, ranges_all, obst, ws.wf, ws.wi,
                           ws.geoms, ws.cs, ws.cursor, ws.cs_o, ws.cursor_o)
-    u, e_s, f_hat = np.zeros((n, 2)), np.zeros((n, 2)), np.zeros((n, 2))
-    degree, norm, out_ranges = np.zeros(n), np.zeros(n), np.zeros(n)
+    u, e_s, f_hat = np.zeros((3, n, 2))  # the (N, 2) outputs in one allocation, the (N,) in another
+    degree, norm, out_ranges = np.zeros((3, n))
     pair_i, pair_j = np.empty(n_pairs, dtype=np.int64), np.empty(n_pairs, dtype=np.int64)
     new_ranges = ranges_all.copy()
     _network_kernel(fp, ip, idx, grp, shapes, refs, vrefs, hdisc, ctl.DENSITY_TOLERANCE, lev_nb, lev_tr,
