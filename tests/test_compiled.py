@@ -203,6 +203,31 @@ def test_state_without_ranges_and_float32_weights():
     np.testing.assert_array_equal(a.u, b.u)
 
 
+def test_disc_points_on_the_region_boundary_are_decided_as_the_reference_decides():
+    # the area estimate tests each sensing-disc point in a cheaper squared form and goes point by
+    # point (the reference's test) for points within 1e-9 of a limit: put one point of each robot's
+    # disc on the grown outer boundary or on the shrunk hole's, where the two forms could disagree
+    params = ctl.ControllerParams()
+    h, tol = params.sensing_horizon, ctl.DENSITY_TOLERANCE
+    ring = regions.Shape(a=9.0, b=6.0, a_in=4.0, b_in=2.5, angle=0.6)
+    ref = np.array([0.4, -0.2])
+    rot = np.array([[np.cos(ring.angle), -np.sin(ring.angle)], [np.sin(ring.angle), np.cos(ring.angle)]])
+    rows, levels = [], []
+    for j, theta in enumerate(np.linspace(0.0, 2.0 * np.pi, 12, endpoint=False)):
+        outer = j % 2 == 0
+        a, b, limit = (ring.a, ring.b, 1.0 + tol) if outer else (ring.a_in, ring.b_in, 1.0 - tol)
+        edge = ref + rot @ (limit * np.array([a * np.cos(theta), b * np.sin(theta)]))
+        k = (37 * j) % len(ctl._DISC)
+        rows.append(edge - h * ctl._DISC[k])  # so that disc point k lies on the edge
+        q = rot.T @ (rows[-1] + h * ctl._DISC[k] - ref)
+        levels.append(abs(np.hypot(q[0] / a, q[1] / b) - limit))
+    assert max(levels) < 1e-9  # within the sliver where the exact test decides
+    p = np.array(rows)
+    obs = ctl.Observation(p, np.zeros_like(p), ref, np.zeros(2), ring, np.ones(len(p), bool))
+    state = ctl.ControllerState(ctl.initial_state(params, len(p)).weights, np.full(len(p), 1.2))
+    _assert_same_step(params, state, obs)
+
+
 # --- the gradients against finite differences of the potentials -------------------------------------
 
 
