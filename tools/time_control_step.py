@@ -27,7 +27,10 @@ def capture(n: int, seconds: float) -> tuple:
     last: list[tuple] = []
 
     def recording(params, state, obs, dt, *, in_place=False):
-        last[:] = [(params, ctl.ControllerState(state.weights.copy(), state.ranges.copy()), obs, dt)]
+        # order="K": the loop's weight layout (a transposed (N, 2, n) array), which the kernels
+        # are fastest on; a plain copy is C-ordered (N, n, 2), which they read with a stride
+        weights = state.weights.copy(order="K")
+        last[:] = [(params, ctl.ControllerState(weights, state.ranges.copy()), obs, dt)]
         return ctl.step(params, state, obs, dt, in_place=in_place)
 
     sim.controller.step_fn = recording
@@ -36,7 +39,7 @@ def capture(n: int, seconds: float) -> tuple:
 
 
 def per_call(step, params, state, obs, dt, repeats: int) -> float:
-    state = ctl.ControllerState(state.weights.copy(), state.ranges.copy())
+    state = ctl.ControllerState(state.weights.copy(order="K"), state.ranges.copy())
     step(params, state, obs, dt, in_place=True)  # JIT or cache load, first-touch of the memory
     times = []
     for _ in range(repeats):
