@@ -61,6 +61,7 @@ APF_SPEED_GAIN, APF_SPEED_MAX, SHAPE_ACCEL_MAX, MIN_DISTANCE, RBF_WIDTH_SQ, PI_H
 ADAPTIVE, SCALES_WITH_RANGE, IMAGES, YIELDS, SHAPE_VELOCITY, APF_VELOCITY, NETWORK = range(7)
 # Columns of a group's shape row (see _shape_row).
 SA, SB, SA_IN, SB_IN, SCOS, SSIN, SROT, S_OUT, S_IN, SHOLE, SSIZE, U_OUT, U_IN = range(13)
+IA, IB, IA_IN, IB_IN = range(13, 17)  # 1 / the radii (0 for a hole that is not there)
 
 _CELL_SLACK = 1.0 + 1e-9  # cells a hair wider than the radius: a pair exactly d apart stays adjacent
 _INSIDE_MARGIN = 1e-9  # normalised level margin of the whole-disc shortcut in the area estimate
@@ -70,49 +71,49 @@ _INSIDE_MARGIN = 1e-9  # normalised level margin of the whole-disc shortcut in t
 
 
 @njit(**_JIT)
-def _frame(sh: FloatArray, x: float, y: float) -> tuple[float, float]:
+def _frame(sh: FloatArray, g: int, x: float, y: float) -> tuple[float, float]:
     """World offset p - p_r -> offset in the region's axes (regions._region_frame)."""
-    if sh[SROT] != 0.0:
-        return sh[SCOS] * x + sh[SSIN] * y, -sh[SSIN] * x + sh[SCOS] * y
+    if sh[g, SROT] != 0.0:
+        return sh[g, SCOS] * x + sh[g, SSIN] * y, -sh[g, SSIN] * x + sh[g, SCOS] * y
     return x, y
 
 
 @njit(**_JIT)
-def _to_world(sh: FloatArray, x: float, y: float) -> tuple[float, float]:
-    if sh[SROT] != 0.0:
-        return sh[SCOS] * x - sh[SSIN] * y, sh[SSIN] * x + sh[SCOS] * y
+def _to_world(sh: FloatArray, g: int, x: float, y: float) -> tuple[float, float]:
+    if sh[g, SROT] != 0.0:
+        return sh[g, SCOS] * x - sh[g, SSIN] * y, sh[g, SSIN] * x + sh[g, SCOS] * y
     return x, y
 
 
 @njit(**_JIT)
-def _region_gradient(sh: FloatArray, x: float, y: float, s_out: float,
+def _region_gradient(sh: FloatArray, g: int, x: float, y: float, s_out: float,
                      s_in: float) -> tuple[float, float, float, float, float, float]:
     """Objectives g_m (eq. 3, 8) and their world gradients at rel = (x, y), scaled by s_out, s_in.
 
     Returns (g_out, gx_out, gy_out, g_in, gx_in, gy_in); the hole's terms are 0 without a hole.
     """
-    qx, qy = _frame(sh, x, y)
-    a, b = sh[SA], sh[SB]
+    qx, qy = _frame(sh, g, x, y)
+    a, b = sh[g, SA], sh[g, SB]
     qa, qb = qx / a, qy / b
     g0 = 0.5 * s_out * (qa * qa + qb * qb - 1.0)
-    gx0, gy0 = _to_world(sh, s_out * (qa / a), s_out * (qb / b))
+    gx0, gy0 = _to_world(sh, g, s_out * (qa / a), s_out * (qb / b))
     g1 = gx1 = gy1 = 0.0
-    if sh[SHOLE] != 0.0:
-        ai, bi = sh[SA_IN], sh[SB_IN]
+    if sh[g, SHOLE] != 0.0:
+        ai, bi = sh[g, SA_IN], sh[g, SB_IN]
         ia, ib = qx / ai, qy / bi
         g1 = 0.5 * s_in * (1.0 - ia * ia - ib * ib)
-        gx1, gy1 = _to_world(sh, -s_in * (ia / ai), -s_in * (ib / bi))
+        gx1, gy1 = _to_world(sh, g, -s_in * (ia / ai), -s_in * (ib / bi))
     return g0, gx0, gy0, g1, gx1, gy1
 
 
 @njit(**_JIT)
-def _levels(sh: FloatArray, x: float, y: float) -> tuple[float, float]:
+def _levels(sh: FloatArray, g: int, x: float, y: float) -> tuple[float, float]:
     """Normalised levels rho_out, rho_in (regions.normalized_level); rho_in = inf without a hole."""
-    qx, qy = _frame(sh, x, y)
-    rho_out = np.hypot(qx / sh[SA], qy / sh[SB])
+    qx, qy = _frame(sh, g, x, y)
+    rho_out = np.hypot(qx / sh[g, SA], qy / sh[g, SB])
     rho_in = np.inf
-    if sh[SHOLE] != 0.0:
-        rho_in = np.hypot(qx / sh[SA_IN], qy / sh[SB_IN])
+    if sh[g, SHOLE] != 0.0:
+        rho_in = np.hypot(qx / sh[g, SA_IN], qy / sh[g, SB_IN])
     return rho_out, rho_in
 
 
@@ -134,12 +135,12 @@ def _level_within(u: float, w: float, limit: float, below: bool) -> bool:
 
 
 @njit(**_JIT)
-def _inside(sh: FloatArray, x: float, y: float, tol: float) -> bool:
+def _inside(sh: FloatArray, g: int, x: float, y: float, tol: float) -> bool:
     """regions.inside: in the region grown by ``tol`` (a fraction of its size)."""
-    qx, qy = _frame(sh, x, y)
-    if not _level_within(qx / sh[SA], qy / sh[SB], 1.0 + tol, True):
+    qx, qy = _frame(sh, g, x, y)
+    if not _level_within(qx / sh[g, SA], qy / sh[g, SB], 1.0 + tol, True):
         return False
-    return sh[SHOLE] == 0.0 or _level_within(qx / sh[SA_IN], qy / sh[SB_IN], 1.0 - tol, False)
+    return sh[g, SHOLE] == 0.0 or _level_within(qx / sh[g, SA_IN], qy / sh[g, SB_IN], 1.0 - tol, False)
 
 
 @njit(**_JIT)
@@ -230,19 +231,19 @@ def _cell_span(x: float, y: float, geom: FloatArray) -> tuple[int, int, int, int
 
 
 @njit(**_JIT)
-def _image_push(fp: FloatArray, sh: FloatArray, x: float, y: float, d_i: float,
+def _image_push(fp: FloatArray, sh: FloatArray, g: int, x: float, y: float, d_i: float,
                 c_i: float) -> tuple[float, float]:
     """controller.boundary_image_push for one robot at rel = (x, y): its mirror images' APF push."""
-    _, gx0, gy0, _, gx1, gy1 = _region_gradient(sh, x, y, sh[U_OUT], sh[U_IN])
-    rho_out, rho_in = _levels(sh, x, y)
+    _, gx0, gy0, _, gx1, gy1 = _region_gradient(sh, g, x, y, sh[g, U_OUT], sh[g, U_IN])
+    rho_out, rho_in = _levels(sh, g, x, y)
     dist = np.hypot(x, y)
     px = py = 0.0
-    for m in range(2 if sh[SHOLE] != 0.0 else 1):
+    for m in range(2 if sh[g, SHOLE] != 0.0 else 1):
         if m == 0:
-            gap = (1.0 - rho_out) * (dist / max(rho_out, 1e-300) if rho_out > 1e-12 else sh[SSIZE])
+            gap = (1.0 - rho_out) * (dist / max(rho_out, 1e-300) if rho_out > 1e-12 else sh[g, SSIZE])
             gx, gy = gx0, gy0
         else:
-            fallback = min(sh[SA_IN], sh[SB_IN])
+            fallback = min(sh[g, SA_IN], sh[g, SB_IN])
             gap = (rho_in - 1.0) * (dist / max(rho_in, 1e-300) if rho_in > 1e-12 else fallback)
             gx, gy = gx1, gy1
         gn = max(np.sqrt(gx * gx + gy * gy), 1e-12)
@@ -280,14 +281,14 @@ def _pass1(fp: FloatArray, ip: IntArray, pa: FloatArray, na: int, grp: IntArray,
     n_pairs = 0
     for a in range(na):
         g = grp[a]
-        sh = shapes[g]
+        sh = shapes  # rows indexed sh[g, column]: slicing out a row per robot costs an incref
         x, y = pa[a, 0], pa[a, 1]
         relx, rely = x - refs[g, 0], y - refs[g, 1]
         # eq. (5)-(7): -k_g grad G_i, bounded
-        g0, gx0, gy0, g1, gx1, gy1 = _region_gradient(sh, relx, rely, sh[S_OUT], sh[S_IN])
+        g0, gx0, gy0, g1, gx1, gy1 = _region_gradient(sh, g, relx, rely, sh[g, S_OUT], sh[g, S_IN])
         pgx = max(0.0, g0) * gx0
         pgy = max(0.0, g0) * gy0
-        if sh[SHOLE] != 0.0:
+        if sh[g, SHOLE] != 0.0:
             pgx += max(0.0, g1) * gx1
             pgy += max(0.0, g1) * gy1
         bound = fp[SHAPE_SPEED_MAX] if shape_velocity else fp[SHAPE_ACCEL_MAX]
@@ -326,7 +327,7 @@ def _pass1(fp: FloatArray, ip: IntArray, pa: FloatArray, na: int, grp: IntArray,
                         ux += mag * dx
                         uy += mag * dy
         if adaptive and ip[IMAGES] != 0:
-            px, py = _image_push(fp, sh, relx, rely, d_a, c_a)
+            px, py = _image_push(fp, sh, g, relx, rely, d_a, c_a)
             ux += px
             uy += py
         # the inert bodies it sees (not neighbours), bounded in both range modes
@@ -376,23 +377,26 @@ def _pass1(fp: FloatArray, ip: IntArray, pa: FloatArray, na: int, grp: IntArray,
 
 
 @njit(**_JIT)
-def _axis_basis(mu: float, levels: FloatArray, w2: float, out: FloatArray) -> None:
-    """exp(-(mu - level)^2 / eta^2) for each level of one axis of the centre grid (eq. 19)."""
+def _axis_basis(mu: float, levels: FloatArray, w2: float, out: FloatArray, row: int) -> None:
+    """out[row, k] = exp(-(mu - level_k)^2 / eta^2) for each level of one axis of the centre grid
+    (eq. 19)."""
     for k in range(len(levels)):
         t = mu - levels[k]
-        out[k] = np.exp(-(t * t) / w2)
+        out[row, k] = np.exp(-(t * t) / w2)
 
 
 _SUMS = {**_JIT, "fastmath": {"reassoc", "nsz"}}  # reductions only: their order is free, to rounding
+# The network's helpers take the weights (N, 2, n) and a robot's index, not the robot's (2, n)
+# slice: in numba each slice made in a loop costs an incref and a decref (atomic), about 20 ns.
 
 
 @njit(**_SUMS)
-def _dot2(w: FloatArray, phi: FloatArray, n: int) -> tuple[float, float]:
-    """Phi^T phi for one robot's weights (2, n), in vector lanes."""
+def _dot2(w: FloatArray, i: int, phi: FloatArray, n: int) -> tuple[float, float]:
+    """Phi^T phi for robot i's weights w[i] (2, n), in vector lanes."""
     fx = fy = 0.0
     for k in range(n):
-        fx += w[0, k] * phi[k]
-        fy += w[1, k] * phi[k]
+        fx += w[i, 0, k] * phi[k]
+        fy += w[i, 1, k] * phi[k]
     return fx, fy
 
 
@@ -405,10 +409,10 @@ def _sum_sq(x: FloatArray, n: int) -> float:
 
 
 @njit(**_SUMS)
-def _norm_sq(w: FloatArray, n: int) -> float:
+def _norm_sq(w: FloatArray, i: int, n: int) -> float:
     total = 0.0
     for k in range(n):
-        total += w[0, k] * w[0, k] + w[1, k] * w[1, k]
+        total += w[i, 0, k] * w[i, 0, k] + w[i, 1, k] * w[i, 1, k]
     return total
 
 
@@ -427,30 +431,42 @@ def _basis(f: FloatArray, phi: FloatArray, nb: int, nt: int) -> int:
     return k
 
 
-@njit(**_JIT)
-def _update(w: FloatArray, out: FloatArray, phi: FloatArray, k: int, drive0: float, drive1: float,
-            decay: float) -> None:
-    """out = decay Phi + phi (x) drive, eq. (21): the reference's arithmetic (no fused multiply-add),
-    so the new weights are bit-identical for the same inputs. ``out`` may be ``w``."""
+@njit(**_SUMS)
+def _update(w: FloatArray, i: int, phi: FloatArray, k: int, drive0: float, drive1: float,
+            decay: float) -> float:
+    """Phi_i <- decay Phi_i + phi (x) drive in place, eq. (21); returns ||Phi_i,new||^2.
+
+    The step and the deferred update both take this routine, so their new weights are the same
+    bits; the update itself is the reference's arithmetic (a product, a product, a sum: no fused
+    multiply-add), only the norm's sum is reordered. One row at a time and in place, so that the
+    loop vectorises: with a separate output array that may be the input, the compiler's overlap
+    check fails for in-place calls and the loop ran scalar (350 against 180 ns per robot).
+    """
+    total = 0.0
     for c in range(k):
-        out[0, c] = w[0, c] * decay + drive0 * phi[c]
-        out[1, c] = w[1, c] * decay + drive1 * phi[c]
+        x = w[i, 0, c] * decay + drive0 * phi[c]
+        w[i, 0, c] = x
+        total += x * x
+    for c in range(k):
+        x = w[i, 1, c] * decay + drive1 * phi[c]
+        w[i, 1, c] = x
+        total += x * x
+    return total
 
 
 @njit(**_JIT)
-def _network(w: FloatArray, out: FloatArray, f: FloatArray, phi: FloatArray, nb: int, nt: int,
-             drive0: float, drive1: float, decay: float) -> tuple[float, float, float]:
-    """f_hat = Phi^T phi (eq. 20) and out = decay Phi + phi (x) drive (eq. 21) for one robot.
+def _network(w: FloatArray, i: int, f: FloatArray, phi: FloatArray, nb: int, nt: int, drive0: float,
+             drive1: float, decay: float) -> tuple[float, float, float]:
+    """f_hat = Phi_i^T phi (eq. 20), then Phi_i <- decay Phi_i + phi (x) drive (eq. 21), for robot i.
 
-    ``w`` and ``out`` are its weights (2, n), ``out`` may be ``w``; ``f`` the per-axis factors
-    (4, max levels); ``phi`` a buffer (n,) for the basis. Only the sums' order differs from the
-    reference. The robot's 2 n weights are read from memory once (the second pass finds them in
-    cache). Returns (f_hat_x, f_hat_y, ||Phi_new||^2).
+    ``w`` is the weights (N, 2, n), robot i's updated in place; ``f`` the per-axis factors (4, max
+    levels); ``phi`` a buffer (n,) for the basis. Only the sums' order differs from the reference.
+    The robot's 2 n weights are read from memory once (the update finds them in cache). Returns
+    (f_hat_x, f_hat_y, ||Phi_i,new||^2).
     """
     k = _basis(f, phi, nb, nt)
-    fx, fy = _dot2(w, phi, k)
-    _update(w, out, phi, k, drive0, drive1, decay)
-    return fx, fy, _norm_sq(out, k)
+    fx, fy = _dot2(w, i, phi, k)
+    return fx, fy, _update(w, i, phi, k, drive0, drive1, decay)
 
 
 @njit(**_JIT)
@@ -461,13 +477,12 @@ def _deferred_update(weights: FloatArray, idx: IntArray, na: int, saved: FloatAr
     update as the fused step, from the errors and drives it saved (saved[a] = e_iv, e_ivr, drive)."""
     nb, nt = len(lev_nb), len(lev_tr)
     for a in range(na):
-        _axis_basis(saved[a, 0], lev_nb, w2, factors[0])
-        _axis_basis(saved[a, 1], lev_nb, w2, factors[1])
-        _axis_basis(saved[a, 2], lev_tr, w2, factors[2])
-        _axis_basis(saved[a, 3], lev_tr, w2, factors[3])
+        _axis_basis(saved[a, 0], lev_nb, w2, factors, 0)
+        _axis_basis(saved[a, 1], lev_nb, w2, factors, 1)
+        _axis_basis(saved[a, 2], lev_tr, w2, factors, 2)
+        _axis_basis(saved[a, 3], lev_tr, w2, factors, 3)
         k = _basis(factors, phi, nb, nt)
-        w = weights[idx[a]]
-        _update(w, w, phi, k, saved[a, 4], saved[a, 5], decay)
+        _update(weights, idx[a], phi, k, saved[a, 4], saved[a, 5], decay)
 
 
 @njit(**_JIT)
@@ -475,15 +490,16 @@ def _pass2(fp: FloatArray, ip: IntArray, pa: FloatArray, va: FloatArray, idx: In
            grp: IntArray, vrefs: FloatArray, ra: FloatArray, geom: FloatArray, cs: IntArray,
            order: IntArray, shape: FloatArray, apf: FloatArray, vic: FloatArray, wv: FloatArray,
            lev_nb: FloatArray, lev_tr: FloatArray, factors: FloatArray, phi: FloatArray,
-           weights: FloatArray, new_weights: FloatArray, dt: float, u_out: FloatArray,
+           weights: FloatArray, dt: float, u_out: FloatArray,
            es_out: FloatArray, fh_out: FloatArray, deg_out: FloatArray, norm_out: FloatArray,
            pair_i: IntArray, pair_j: IntArray, defer: bool, saved: FloatArray,
            norm_prev: FloatArray) -> None:
     """e_iv, e_ivr, e_is (eq. 13-15), u (eq. 20) and the network with eq. (21), robot by robot.
 
-    With ``defer`` the weights are only read (f_hat needs the weights before the step): each robot's
-    errors and drive go to ``saved`` for :func:`_deferred_update`, and the new weights' squared
-    norm comes from the old one (``norm_prev``) without them: ||decay Phi + drive (x) phi||^2 =
+    ``weights`` are updated in place. With ``defer`` they are only read (f_hat needs the weights
+    before the step): each robot's errors and drive go to ``saved`` for :func:`_deferred_update`,
+    and the new weights' squared norm comes from the old one (``norm_prev``) without them:
+    ||decay Phi + drive (x) phi||^2 =
     decay^2 ||Phi||^2 + 2 decay drive . (Phi^T phi) + |drive|^2 ||phi||^2.
     """
     adaptive = ip[ADAPTIVE] != 0
@@ -552,25 +568,25 @@ def _pass2(fp: FloatArray, ip: IntArray, pa: FloatArray, va: FloatArray, idx: In
         ux, uy = ux + apf[a, 0], uy + apf[a, 1]
         i = idx[a]
         if ip[NETWORK] != 0:
-            _axis_basis(evx, lev_nb, w2, factors[0])  # mu = (e_iv, e_ivr), eq. (18)
-            _axis_basis(evy, lev_nb, w2, factors[1])
-            _axis_basis(evrx, lev_tr, w2, factors[2])
-            _axis_basis(evry, lev_tr, w2, factors[3])
+            _axis_basis(evx, lev_nb, w2, factors, 0)  # mu = (e_iv, e_ivr), eq. (18)
+            _axis_basis(evy, lev_nb, w2, factors, 1)
+            _axis_basis(evrx, lev_tr, w2, factors, 2)
+            _axis_basis(evry, lev_tr, w2, factors, 3)
             scale = degree + fp[BETA]
             d0, d1 = dtg * esx * scale, dtg * esy * scale
             if defer:
                 k = _basis(factors, phi, nb, nt)
-                fx, fy = _dot2(weights[i], phi, k)
+                fx, fy = _dot2(weights, i, phi, k)
                 norm = (decay * decay * norm_prev[i] + 2.0 * decay * (d0 * fx + d1 * fy)
                         + (d0 * d0 + d1 * d1) * _sum_sq(phi, k))
                 saved[a, 0], saved[a, 1], saved[a, 2], saved[a, 3] = evx, evy, evrx, evry
                 saved[a, 4], saved[a, 5] = d0, d1
             else:
-                fx, fy, norm = _network(weights[i], new_weights[i], factors, phi, nb, nt, d0, d1, decay)
+                fx, fy, norm = _network(weights, i, factors, phi, nb, nt, d0, d1, decay)
             ux, uy = ux - fx, uy - fy
             fh_out[i, 0], fh_out[i, 1] = fx, fy
         else:
-            norm = _norm_sq(weights[i], weights.shape[2])
+            norm = _norm_sq(weights, i, weights.shape[2])
         u_out[i, 0], u_out[i, 1] = ux, uy
         es_out[i, 0], es_out[i, 1] = esx, esy
         deg_out[i] = degree
@@ -581,52 +597,94 @@ def _pass2(fp: FloatArray, ip: IntArray, pa: FloatArray, va: FloatArray, idx: In
 
 
 @njit(**_JIT)
-def _disc_inside_count(sh: FloatArray, x: float, y: float, ref: FloatArray, hdisc: FloatArray,
-                       h: float, tol: float) -> int:
-    """How many of the sensing disc's points (p + h disc_k - p_r) lie in the grown region.
+def _disc_shortcut(sh: FloatArray, g: int, x: float, y: float, refs: FloatArray, h: float, tol: float,
+                   k_pts: int) -> int:
+    """0 or ``k_pts`` for a disc wholly outside or wholly inside the grown region, else -1.
 
-    A disc wholly inside or wholly outside is decided from its centre: the normalised levels are
-    norms with Lipschitz constant 1 / (smallest radius), so they change by at most h / min(a, b)
-    across the disc; a margin keeps rounding on the safe side, and otherwise every point is tested.
+    The normalised levels are norms with Lipschitz constant 1 / (smallest radius), so they change
+    by at most h / min(a, b) across the disc. The tests (rho - spread > limit etc.) are made on the
+    centre's squared levels against squared limits, without a hypot or a division; the margin is
+    far wider than the two forms' rounding apart.
     """
-    k_pts = len(hdisc)
-    rho_out, rho_in = _levels(sh, x - ref[0], y - ref[1])
-    spread_out = h / min(sh[SA], sh[SB])
-    hole = sh[SHOLE] != 0.0
-    spread_in = h / min(sh[SA_IN], sh[SB_IN]) if hole else 0.0
+    hole = sh[g, SHOLE] != 0.0
     lo, hi = 1.0 - tol, 1.0 + tol
     m = _INSIDE_MARGIN
-    if rho_out - spread_out > hi + m or (hole and rho_in + spread_in < lo - m):
+    qx, qy = _frame(sh, g, x - refs[g, 0], y - refs[g, 1])
+    u, w = qx * sh[g, IA], qy * sh[g, IB]
+    r2 = u * u + w * w
+    spread_out = h * max(sh[g, IA], sh[g, IB])
+    far = hi + m + spread_out
+    if r2 > far * far:
         return 0
-    if rho_out + spread_out < hi - m and (not hole or rho_in - spread_in > lo + m):
+    q2 = spread_in = 0.0
+    if hole:
+        u, w = qx * sh[g, IA_IN], qy * sh[g, IB_IN]
+        q2 = u * u + w * w
+        spread_in = h * max(sh[g, IA_IN], sh[g, IB_IN])
+        deep = lo - m - spread_in
+        if deep > 0.0 and q2 < deep * deep:
+            return 0
+    near = hi - m - spread_out
+    clear = lo + m + spread_in
+    if near > 0.0 and r2 < near * near and (not hole or q2 > clear * clear):
         return k_pts
-    # Each point by its squared level in a cheaper form (offsets from the centre, reciprocals);
-    # within a sliver of 1e-9 of either limit, far wider than the two forms' rounding apart, the
-    # point is tested exactly as the reference tests it.
-    cx, cy = x - ref[0], y - ref[1]
-    rot = sh[SROT] != 0.0
-    cs, sn = sh[SCOS], sh[SSIN]
-    ia, ib = 1.0 / sh[SA], 1.0 / sh[SB]
-    iai = 1.0 / sh[SA_IN] if hole else 0.0
-    ibi = 1.0 / sh[SB_IN] if hole else 0.0
-    hi2, lo2 = hi * hi, lo * lo
+    return -1
+
+
+@njit(**_JIT)
+def _disc_points(sh: FloatArray, g: int, x: float, y: float, refs: FloatArray, hdisc: FloatArray,
+                 tol: float) -> int:
+    """How many of the sensing disc's points p + h disc_k - p_r (``hdisc`` (2, K)) lie in the grown
+    region, each tested."""
+    k_pts = hdisc.shape[1]
+    hole = sh[g, SHOLE] != 0.0
+    lo, hi = 1.0 - tol, 1.0 + tol
+    # Each point by its squared level in a cheaper form (offsets from the centre, reciprocals),
+    # branch-free so that the loop vectorises; a point within a sliver of 1e-9 of either limit, far
+    # wider than the two forms' rounding apart, is unsure, and a disc with one is tested again
+    # point by point, its unsure points exactly as the reference tests them.
+    cx, cy = x - refs[g, 0], y - refs[g, 1]
+    rot = sh[g, SROT] != 0.0
+    cs, sn = sh[g, SCOS], sh[g, SSIN]
+    ia, ib, iai, ibi = sh[g, IA], sh[g, IB], sh[g, IA_IN], sh[g, IB_IN]
+    out_lo, out_hi = hi * hi * (1.0 - 1e-9), hi * hi * (1.0 + 1e-9)
+    in_lo, in_hi = lo * lo * (1.0 - 1e-9), lo * lo * (1.0 + 1e-9)
     count = 0
+    unsure = 0
     for k in range(k_pts):
-        px, py = cx + hdisc[k, 0], cy + hdisc[k, 1]
+        px, py = cx + hdisc[0, k], cy + hdisc[1, k]
         if rot:
             px, py = cs * px + sn * py, -sn * px + cs * py
         u, w = px * ia, py * ib
         r2 = u * u + w * w
-        if r2 > hi2 * (1.0 + 1e-9):
+        sure_in = r2 < out_lo
+        edge = (r2 >= out_lo) & (r2 <= out_hi)
+        if hole:
+            u, w = px * iai, py * ibi
+            q2 = u * u + w * w
+            edge = edge | (sure_in & (q2 >= in_lo) & (q2 <= in_hi))
+            sure_in = sure_in & (q2 > in_hi)
+        count += sure_in
+        unsure += edge
+    if unsure == 0:
+        return count
+    count = 0
+    for k in range(k_pts):
+        px, py = cx + hdisc[0, k], cy + hdisc[1, k]
+        if rot:
+            px, py = cs * px + sn * py, -sn * px + cs * py
+        u, w = px * ia, py * ib
+        r2 = u * u + w * w
+        if r2 > out_hi:
             continue
-        sure = r2 < hi2 * (1.0 - 1e-9)
+        sure = r2 < out_lo
         if hole and sure:
             u, w = px * iai, py * ibi
             r2 = u * u + w * w
-            if r2 < lo2 * (1.0 - 1e-9):
+            if r2 < in_lo:
                 continue
-            sure = r2 > lo2 * (1.0 + 1e-9)
-        if sure or _inside(sh, (x + hdisc[k, 0]) - ref[0], (y + hdisc[k, 1]) - ref[1], tol):
+            sure = r2 > in_hi
+        if sure or _inside(sh, g, (x + hdisc[0, k]) - refs[g, 0], (y + hdisc[1, k]) - refs[g, 1], tol):
             count += 1
     return count
 
@@ -635,19 +693,29 @@ def _disc_inside_count(sh: FloatArray, x: float, y: float, ref: FloatArray, hdis
 def _adaptive_ranges(fp: FloatArray, pa: FloatArray, na: int, grp: IntArray, shapes: FloatArray,
                      refs: FloatArray, ra: FloatArray, hdisc: FloatArray, tol: float, dt: float,
                      geom: FloatArray, cs: IntArray, cursor: IntArray, order: IntArray,
-                     in_region: NDArray[np.bool_], idx: IntArray, new_ranges: FloatArray) -> None:
+                     sorted_xy: FloatArray, in_region: IntArray, idx: IntArray,
+                     new_ranges: FloatArray) -> None:
     """controller.adaptive_ranges and the filter step: d_i += alpha (target_i - d_i).
 
     n_i counts the robots within h of robot i (itself included) that lie in i's region; A_i is the
     area of i's sensing disc in the region; target = kappa sqrt(2 A_i / (sqrt(3) n_i)) in
     [range_min, h].
+
+    The robots are sorted into cells h wide, their positions and, per group, whether they lie in
+    the region (``in_region``, 0 or 1) copied in that order (``sorted_xy`` (2, N)): the three cells
+    of a column are then one contiguous run, counted in a loop without branches, which vectorises.
+    Robot i is in its own run at distance 0, so it counts itself when it lies in its region.
     """
     h = fp[HORIZON]
     n_groups = len(shapes)
-    for g in range(n_groups):
-        for b in range(na):
-            in_region[g, b] = _inside(shapes[g], pa[b, 0] - refs[g, 0], pa[b, 1] - refs[g, 1], tol)
     _grid_build(pa, na, h, cs, cursor, order, geom)
+    xs, ys = sorted_xy[0], sorted_xy[1]
+    for s in range(na):
+        b = order[s]
+        xs[s], ys[s] = pa[b, 0], pa[b, 1]
+    for g in range(n_groups):
+        for s in range(na):
+            in_region[g, s] = _inside(shapes, g, xs[s] - refs[g, 0], ys[s] - refs[g, 1], tol)
     h2 = h * h
     ny = int(geom[4])
     alpha = min(1.0, dt / fp[RANGE_TAU])
@@ -655,19 +723,20 @@ def _adaptive_ranges(fp: FloatArray, pa: FloatArray, na: int, grp: IntArray, sha
     for a in range(na):
         g = grp[a]
         x, y = pa[a, 0], pa[a, 1]
-        count = 1.0 if in_region[g, a] else 0.0
+        n_in = 0
         cx_lo, cx_hi, cy_lo, cy_hi = _cell_span(x, y, geom)
         for cx in range(cx_lo, cx_hi + 1):
-            for c in range(cx * ny + cy_lo, cx * ny + cy_hi + 1):
-                for s in range(cs[c], cs[c + 1]):
-                    b = order[s]
-                    if b == a or not in_region[g, b]:
-                        continue
-                    dx, dy = x - pa[b, 0], y - pa[b, 1]
-                    if dx * dx + dy * dy <= h2:
-                        count += 1.0
-        inside = _disc_inside_count(shapes[g], x, y, refs[g], hdisc, h, tol)
-        area = fp[PI_H2] * (inside / len(hdisc))
+            for s in range(cs[cx * ny + cy_lo], cs[cx * ny + cy_hi + 1]):
+                dx, dy = x - xs[s], y - ys[s]
+                if dx * dx + dy * dy <= h2:
+                    n_in += in_region[g, s]
+        count = float(n_in)
+        # the disc's points in the region: from its centre where that decides, else point by point
+        # (called here, not through a function of both: that one cost 40 ns more per disc)
+        inside = _disc_shortcut(shapes, g, x, y, refs, h, tol, hdisc.shape[1])
+        if inside < 0:
+            inside = _disc_points(shapes, g, x, y, refs, hdisc, tol)
+        area = fp[PI_H2] * (inside / hdisc.shape[1])
         if count > 0 and area > 0:
             target = fp[RANGE_FACTOR] * np.sqrt(2.0 * area / (sqrt3 * max(count, 1.0)))
         else:
@@ -714,9 +783,10 @@ def _law_kernel(fp: FloatArray, ip: IntArray, pos: FloatArray, vel: FloatArray, 
 @njit(**_JIT)
 def _network_kernel(fp: FloatArray, ip: IntArray, idx: IntArray, grp: IntArray, shapes: FloatArray,
                     refs: FloatArray, vrefs: FloatArray, hdisc: FloatArray, tol: float, lev_nb: FloatArray,
-                    lev_tr: FloatArray, weights: FloatArray, new_weights: FloatArray, dt: float,
+                    lev_tr: FloatArray, weights: FloatArray, dt: float,
                     wf: FloatArray, wi: IntArray, geoms: FloatArray, cs: IntArray, cursor: IntArray,
-                    factors: FloatArray, phi: FloatArray, in_region: NDArray[np.bool_], defer: bool,
+                    factors: FloatArray, phi: FloatArray, sorted_xy: FloatArray, in_region: IntArray,
+                    defer: bool,
                     saved: FloatArray, norm_prev: FloatArray, u: FloatArray, e_s: FloatArray,
                     f_hat: FloatArray, degree: FloatArray, norm: FloatArray, pair_i: IntArray,
                     pair_j: IntArray, out_ranges: FloatArray, new_ranges: FloatArray) -> None:
@@ -725,13 +795,13 @@ def _network_kernel(fp: FloatArray, ip: IntArray, idx: IntArray, grp: IntArray, 
     na = len(idx)
     pa, ra = wf[0], wf[6, :, 0]
     _pass2(fp, ip, pa, wf[1], idx, na, grp, vrefs, ra, geoms[0], cs, wi[0], wf[2], wf[3], wf[4], wf[5],
-           lev_nb, lev_tr, factors, phi, weights, new_weights, dt, u, e_s, f_hat, degree, norm, pair_i,
+           lev_nb, lev_tr, factors, phi, weights, dt, u, e_s, f_hat, degree, norm, pair_i,
            pair_j, defer, saved, norm_prev)
     for a in range(na):
         out_ranges[idx[a]] = ra[a]
     if ip[ADAPTIVE] != 0 and na:
         _adaptive_ranges(fp, pa, na, grp, shapes, refs, ra, hdisc, tol, dt, geoms[2], cs, cursor,
-                         wi[0], in_region, idx, new_ranges)
+                         wi[0], sorted_xy, in_region, idx, new_ranges)
 
 
 # --- Python side: packing, workspace, the public step ----------------------------------------------------
@@ -759,10 +829,33 @@ def _packed_params(params: ctl.ControllerParams) -> tuple[FloatArray, IntArray, 
         p.shape_mode == "velocity", p.apf_mode == "velocity", p.network)
     lev_nb = np.asarray(p.rbf_neighbor_levels, dtype=np.float64)
     lev_tr = np.asarray(p.rbf_tracking_levels, dtype=np.float64)
-    hdisc = h * ctl._DISC  # the reference's points, scaled as it scales them
+    hdisc = np.ascontiguousarray((h * ctl._DISC).T)  # the reference's points, scaled as it does; (2, K)
     for arr in (fp, ip, lev_nb, lev_tr, hdisc):
         arr.flags.writeable = False
     return fp, ip, lev_nb, lev_tr, hdisc
+
+
+@functools.lru_cache(maxsize=64)
+def _shape_table(shapes: tuple[regions.Shape, ...], scale: regions.ObjectiveScale) -> FloatArray:
+    """The groups' shape rows (G, 17), read-only."""
+    table = np.array([_shape_row(sh, scale) for sh in shapes], dtype=np.float64).reshape(len(shapes), -1)
+    table.flags.writeable = False
+    return table
+
+
+class _Last:
+    """The last params and shapes a step was given and what was packed from them.
+
+    A step loop passes the same params object (and mostly the same shape objects) every control
+    step: an identity test costs about 0.05 us, hashing a frozen dataclass of 30 fields for the
+    lru_cache about 1 us.
+    """
+
+    params: object = None
+    packed: tuple[FloatArray, IntArray, FloatArray, FloatArray, FloatArray] | None = None
+    shape: object = None
+    scale: object = None
+    table: FloatArray | None = None
 
 
 @functools.lru_cache(maxsize=256)
@@ -771,9 +864,11 @@ def _shape_row(shape: regions.Shape, scale: regions.ObjectiveScale) -> tuple[flo
     s_out, s_in = regions._scales(shape, scale)
     u_out, u_in = regions._scales(shape, "unit_gradient")  # the boundary images' scaling
     rotated = shape.angle != 0.0
+    hole = shape.has_hole
     return (shape.a, shape.b, shape.a_in, shape.b_in, float(np.cos(shape.angle)),
-            float(np.sin(shape.angle)), float(rotated), s_out, s_in, float(shape.has_hole), shape.size,
-            u_out, u_in)
+            float(np.sin(shape.angle)), float(rotated), s_out, s_in, float(hole), shape.size,
+            u_out, u_in, 1.0 / shape.a, 1.0 / shape.b, 1.0 / shape.a_in if hole else 0.0,
+            1.0 / shape.b_in if hole else 0.0)
 
 
 class _Workspace:
@@ -790,7 +885,11 @@ class _Workspace:
         self.cursor_o = np.zeros(cap, dtype=np.int64)
         self.factors = np.zeros((4, n_factors))
         self.phi = np.zeros(n_centres)
-        self.in_region = np.zeros((n_groups, n), dtype=np.bool_)
+        self.sorted_xy = np.zeros((2, n))  # positions in the order of the horizon's cells
+        self.in_region = np.zeros((n_groups, n), dtype=np.int64)  # 1: in the group's region, same order
+        # (the kernels only read these two; writeable, so that numba compiles one type for them)
+        self.one_group = np.zeros(n, dtype=np.int64)  # every robot's group with one region
+        self.no_bodies = np.zeros((0, 2))
         # the deferred update's own buffers (it runs beside the next physics steps)
         self.saved = np.zeros((n, 6))  # e_iv, e_ivr, drive of each active robot
         self.norm_prev = np.zeros(n)  # ||Phi_i||^2 of the weights the deferred update will leave
@@ -804,19 +903,20 @@ def _workspace(n: int, n_groups: int, n_factors: int, n_centres: int) -> _Worksp
     return _Workspace(n, n_groups, n_factors, n_centres)
 
 
-def _check_shapes(params: ctl.ControllerParams, state: ctl.ControllerState, obs: ctl.Observation,
-                  pos: FloatArray, vel: FloatArray, grp: IntArray, refs: FloatArray, vrefs: FloatArray,
+def _check_shapes(state: ctl.ControllerState, obs: ctl.Observation, pos: FloatArray, vel: FloatArray,
+                  centres: int, grp: IntArray | None, refs: FloatArray, vrefs: FloatArray,
                   ranges: FloatArray, n_groups: int) -> None:
-    """What numpy's indexing would refuse, refused before the kernels (which do not bounds-check)."""
+    """What numpy's indexing would refuse, refused before the kernels (which do not bounds-check).
+
+    ``grp`` is the active robots' groups, None for one region."""
     n = len(pos)
-    centres = len(params.rbf_neighbor_levels) ** 2 * len(params.rbf_tracking_levels) ** 2
     if (pos.shape != (n, 2) or vel.shape != (n, 2) or np.shape(obs.active) != (n,)
             or state.weights.shape != (n, centres, 2) or ranges.shape != (n,)
             or (obs.obstacle is not None and np.shape(obs.obstacle) != (n,))):
         raise ValueError(f"compiled.step: inconsistent shapes for {n} robots and {centres} RBF centres")
     if refs.shape != (n_groups, 2) or vrefs.shape != (n_groups, 2):
         raise ValueError(f"compiled.step: {n_groups} region(s) but references of shape {refs.shape}")
-    if len(grp) and (grp.min() < 0 or grp.max() >= n_groups):
+    if grp is not None and len(grp) and (grp.min() < 0 or grp.max() >= n_groups):
         raise IndexError(f"compiled.step: group index out of range for {n_groups} region(s)")
 
 
@@ -861,7 +961,10 @@ def compilable(state: ctl.ControllerState, obs: ctl.Observation) -> bool:
 
 def _step(params: ctl.ControllerParams, state: ctl.ControllerState, obs: ctl.Observation, dt: float,
           in_place: bool, defer: bool) -> tuple[ctl.ControlOutput, ctl.ControllerState]:
-    fp, ip, lev_nb, lev_tr, hdisc = _packed_params(params)
+    if params is not _Last.params:
+        _Last.packed, _Last.params = _packed_params(params), params
+    assert _Last.packed is not None
+    fp, ip, lev_nb, lev_tr, hdisc = _Last.packed
     pos = np.ascontiguousarray(obs.positions, dtype=np.float64)
     vel = np.ascontiguousarray(obs.velocities, dtype=np.float64)
     n = len(pos)
@@ -869,42 +972,45 @@ def _step(params: ctl.ControllerParams, state: ctl.ControllerState, obs: ctl.Obs
     if obs.group is None:
         assert isinstance(obs.shape, regions.Shape)
         shape_list: tuple[regions.Shape, ...] = (obs.shape,)
-        grp = np.zeros(len(idx), dtype=np.int64)
+        grp = None
     else:
         assert not isinstance(obs.shape, regions.Shape)
         shape_list = tuple(obs.shape)
         grp = np.asarray(obs.group, dtype=np.int64)[idx]
-    shapes = np.array([_shape_row(s, params.objective_scale) for s in shape_list], dtype=np.float64)
+    if obs.shape is not _Last.shape or params.objective_scale is not _Last.scale or _Last.table is None:
+        _Last.table = _shape_table(shape_list, params.objective_scale)
+        _Last.shape, _Last.scale = obs.shape, params.objective_scale
+    shapes = _Last.table
     refs = np.asarray(obs.ref_position, dtype=np.float64).reshape(-1, 2)
     vrefs = np.asarray(obs.ref_velocity, dtype=np.float64).reshape(-1, 2)
     ranges_all = (np.asarray(state.ranges, dtype=np.float64) if state.ranges is not None
                   else np.full(n, params.detection_range))
+    n_factors, centres = max(len(lev_nb), len(lev_tr)), len(lev_nb) ** 2 * len(lev_tr) ** 2
+    _check_shapes(state, obs, pos, vel, centres, grp, refs, vrefs, ranges_all, len(shape_list))
+    ws = _workspace(n, len(shape_list), n_factors, centres)
+    if grp is None:
+        grp = ws.one_group[: len(idx)]
     if obs.obstacle is not None and obs.obstacle.any():
         obst = np.ascontiguousarray(pos[obs.obstacle])
     else:
-        obst = np.zeros((0, 2))
-    _check_shapes(params, state, obs, pos, vel, grp, refs, vrefs, ranges_all, len(shape_list))
-    ws = _workspace(n, len(shape_list), max(len(lev_nb), len(lev_tr)), len(lev_nb) ** 2 * len(lev_tr) ** 2)
+        obst = ws.no_bodies
     weights = state.weights.transpose(0, 2, 1)  # (N, 2, n): contiguous rows for initial_state's layout
     if defer and ws.norm_of is not state.weights:  # first deferred step on these weights
         ws.norm_prev[:] = np.einsum("ijk,ijk->i", weights, weights)
         ws.norm_of = state.weights
-    if not params.network or in_place:
-        new_weights = weights
-    else:
-        new_weights = np.empty_like(weights)
-        if len(idx) < n:
-            new_weights[...] = weights  # robots that do not run keep their weights
+    # The kernels update the weights in place (see _update): the pure step updates a copy, in
+    # the same memory layout, so that the same compiled loops (and sums) serve both.
+    new_weights = weights if (not params.network or in_place) else weights.copy(order="K")
     n_pairs = _law_kernel(fp, ip, pos, vel, idx, grp, shapes, refs, ranges_all, obst, ws.wf, ws.wi,
                           ws.geoms, ws.cs, ws.cursor, ws.cs_o, ws.cursor_o)
-    u, e_s, f_hat = np.zeros((n, 2)), np.zeros((n, 2)), np.zeros((n, 2))
-    degree, norm, out_ranges = np.zeros(n), np.zeros(n), np.zeros(n)
+    u, e_s, f_hat = np.zeros((3, n, 2))  # the (N, 2) outputs in one allocation, the (N,) in another
+    degree, norm, out_ranges = np.zeros((3, n))
     pair_i, pair_j = np.empty(n_pairs, dtype=np.int64), np.empty(n_pairs, dtype=np.int64)
     new_ranges = ranges_all.copy()
     _network_kernel(fp, ip, idx, grp, shapes, refs, vrefs, hdisc, ctl.DENSITY_TOLERANCE, lev_nb, lev_tr,
-                    weights, new_weights, float(dt), ws.wf, ws.wi, ws.geoms, ws.cs, ws.cursor, ws.factors,
-                    ws.phi, ws.in_region, defer, ws.saved, ws.norm_prev, u, e_s, f_hat, degree, norm,
-                    pair_i, pair_j, out_ranges, new_ranges)
+                    new_weights, float(dt), ws.wf, ws.wi, ws.geoms, ws.cs, ws.cursor, ws.factors,
+                    ws.phi, ws.sorted_xy, ws.in_region, defer, ws.saved, ws.norm_prev, u, e_s, f_hat,
+                    degree, norm, pair_i, pair_j, out_ranges, new_ranges)
     if defer:
         ws.norm_prev[idx] = norm[idx]
         decay = 1.0 - float(dt) * params.gamma * params.k_F
