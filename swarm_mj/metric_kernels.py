@@ -37,7 +37,8 @@ from swarm_mj.compiled import (
     SHOLE,
     SSIZE,
     _cell_span,
-    _disc_inside_count,
+    _disc_points,
+    _disc_shortcut,
     _frame,
     _grid_build,
     _inside,
@@ -60,24 +61,25 @@ RESULT_NAMES = ("inside_fraction", "max_violation", "min_distance", "control_eff
 
 
 @njit(**_JIT)
-def _violation(sh: FloatArray, x: float, y: float) -> float:
-    """regions.violation of one robot at rel = (x, y), m: the level outside times the local radius."""
-    qx, qy = _frame(sh, x, y)
+def _violation(sh: FloatArray, g: int, x: float, y: float) -> float:
+    """regions.violation of one robot of group g (row g of the shape table ``sh``) at
+    rel = (x, y), m: the level outside times the local radius."""
+    qx, qy = _frame(sh, g, x, y)
     # clearly inside (squared levels 1e-12 from the boundary, far beyond hypot's rounding): both
     # terms are max(0, ...) = 0 exactly, without the three hypot calls
-    u, w = qx / sh[SA], qy / sh[SB]
+    u, w = qx / sh[g, SA], qy / sh[g, SB]
     if u * u + w * w < 1.0 - 1e-12:
-        if sh[SHOLE] == 0.0:
+        if sh[g, SHOLE] == 0.0:
             return 0.0
-        ui, wi = qx / sh[SA_IN], qy / sh[SB_IN]
+        ui, wi = qx / sh[g, SA_IN], qy / sh[g, SB_IN]
         if ui * ui + wi * wi > 1.0 + 1e-12:
             return 0.0
-    rho_out, rho_in = _levels(sh, x, y)
+    rho_out, rho_in = _levels(sh, g, x, y)
     dist = np.hypot(qx, qy)
-    theta_r = dist / max(rho_out, 1e-300) if rho_out > 1e-12 else sh[SSIZE]
+    theta_r = dist / max(rho_out, 1e-300) if rho_out > 1e-12 else sh[g, SSIZE]
     out = max(0.0, rho_out - 1.0) * theta_r
-    if sh[SHOLE] != 0.0:
-        r_in = dist / max(rho_in, 1e-300) if rho_in > 1e-12 else min(sh[SA_IN], sh[SB_IN])
+    if sh[g, SHOLE] != 0.0:
+        r_in = dist / max(rho_in, 1e-300) if rho_in > 1e-12 else min(sh[g, SA_IN], sh[g, SB_IN])
         out = out + max(0.0, 1.0 - rho_in) * r_in
     return out
 
@@ -129,7 +131,7 @@ def per_sample(p: FloatArray, v: FloatArray, active: NDArray[np.bool_], group: I
         p, v: All positions and velocities, (N, 2), m and m/s.
         active: Live robots, (N,).
         group: Group of each robot, (N,).
-        shapes: Each group's region as a row of :func:`swarm_mj.compiled._shape_row`, (G, 13).
+        shapes: Each group's region as a row of :func:`swarm_mj.compiled._shape_row`, (G, 17).
         refs, v_refs: Each group's reference point and velocity, (G, 2).
         label: Each group's formation label (a group index), (G,).
         areas: Each group's region area, (G,), m^2.
@@ -156,8 +158,6 @@ def per_sample(p: FloatArray, v: FloatArray, active: NDArray[np.bool_], group: I
     effort = speed = consensus = est = est_iso = norm_sum = range_sum = 0.0
     range_min = np.inf
     clearance = np.inf
-    g_row = -1
-    sh = shapes[0]
     for i in range(n):
         if not active[i]:
             continue
@@ -165,14 +165,11 @@ def per_sample(p: FloatArray, v: FloatArray, active: NDArray[np.bool_], group: I
         pa[n_live, 0], pa[n_live, 1] = x, y
         n_live += 1
         g = group[i]
-        if g != g_row:  # a row view per group change, not per robot (each view is refcounted)
-            sh = shapes[g]
-            g_row = g
         used[label[g]] = True
         relx, rely = x - refs[g, 0], y - refs[g, 1]
-        if _inside(sh, relx, rely, tol):
+        if _inside(shapes, g, relx, rely, tol):  # the table and the row's index: no row views
             n_inside += 1
-        viol = _violation(sh, relx, rely)
+        viol = _violation(shapes, g, relx, rely)
         if viol != viol:  # np.max keeps a NaN: so does this (NaN > x is False from then on)
             worst = nan
         elif viol > worst:
@@ -380,15 +377,20 @@ def kth_nearest(p: FloatArray, k: int) -> FloatArray:
 def _disc_shares(rel: FloatArray, r_k: FloatArray, sh: FloatArray, disc: FloatArray, hdisc: FloatArray,
                  out: FloatArray) -> None:  # pragma: no cover - compiled
     """out[i] = share of the disc points rel[i] + r_k[i] disc_k that lie in the region (tolerance
-    0), as coverage.knn_density's ``regions.inside`` counts them (compiled._disc_inside_count:
-    whole discs decided from the centre, the rest point by point); ``hdisc`` is scratch."""
-    zero = np.zeros(2)
+    0), as coverage.knn_density's ``regions.inside`` counts them (the adaptive range rule's count:
+    compiled._disc_shortcut decides whole discs from the centre, compiled._disc_points the rest
+    point by point); ``sh`` is a one-row shape table, ``hdisc`` (2, K) scratch."""
+    zero = np.zeros((1, 2))
+    k_pts = disc.shape[0]
     for i in range(rel.shape[0]):
         h = r_k[i]
-        for k in range(disc.shape[0]):
-            hdisc[k, 0] = h * disc[k, 0]
-            hdisc[k, 1] = h * disc[k, 1]
-        out[i] = _disc_inside_count(sh, rel[i, 0], rel[i, 1], zero, hdisc, h, 0.0) / disc.shape[0]
+        count = _disc_shortcut(sh, 0, rel[i, 0], rel[i, 1], zero, h, 0.0, k_pts)
+        if count < 0:
+            for k in range(k_pts):
+                hdisc[0, k] = h * disc[k, 0]
+                hdisc[1, k] = h * disc[k, 1]
+            count = _disc_points(sh, 0, rel[i, 0], rel[i, 1], zero, hdisc, 0.0)
+        out[i] = count / k_pts
 
 
 def disc_shares(shape: regions.Shape, rel: FloatArray, r_k: FloatArray, disc: FloatArray) -> FloatArray:
@@ -396,8 +398,8 @@ def disc_shares(shape: regions.Shape, rel: FloatArray, r_k: FloatArray, disc: Fl
     ``disc`` (K, 2)) inside a basic region, (N,); the compiled count of coverage.knn_density."""
     out = np.empty(len(rel))
     _disc_shares(np.ascontiguousarray(rel, dtype=np.float64), np.ascontiguousarray(r_k, dtype=np.float64),
-                 np.array(_shape_row(shape, "unit_gradient")), np.ascontiguousarray(disc, dtype=np.float64),
-                 np.empty((len(disc), 2)), out)
+                 np.array([_shape_row(shape, "unit_gradient")]), np.ascontiguousarray(disc, dtype=np.float64),
+                 np.empty((2, len(disc))), out)
     return out
 
 
