@@ -37,13 +37,14 @@ from typing import Any
 
 from swarm_mj.atomic import atomic_path, reason, write_text
 from swarm_mj.config import ScenarioError, parse_scenario
+from swarm_mj.control_api import STEPS
 from swarm_mj.expectations import METRICS
 
 PR_SET_PDEATHSIG = 1  # linux/prctl.h: the signal a process gets when its parent dies
 PARENT_POLL = 0.5  # s between a worker's checks that its parent is alive
 
 SCENARIO_COLUMN = "scenario"
-KEY_COLUMNS = ("seed", "dynamics")
+KEY_COLUMNS = ("seed", "dynamics", "step")
 RESULT_COLUMNS = ("status", "passed", "error", "wall_time")
 STATUSES = ("completed", "diverged", "interrupted", "error")
 DYNAMICS = ("contact", "ideal")
@@ -63,7 +64,8 @@ def column_name(text: str) -> str:
 @dataclass(frozen=True)
 class Job:
     """One run of the sweep: scenario text, overrides (dotted key -> YAML value), seed, dynamics and
-    the control step (``compiled`` or ``numpy``; not a column: the law and its outcomes are the same)."""
+    the control step (``compiled``, ``numpy`` or ``deferred``: a column, so that a row says which
+    step made it and a resumed sweep with another step runs its own rows)."""
 
     text: str
     file: str
@@ -73,7 +75,7 @@ class Job:
     step: str = "compiled"
 
     def key(self) -> tuple[str, ...]:
-        return (*(value for _, value in self.overrides), str(self.seed), self.dynamics)
+        return (*(value for _, value in self.overrides), str(self.seed), self.dynamics, self.step)
 
 
 def split_values(text: str) -> list[str]:
@@ -119,7 +121,7 @@ def run_job(job: Job) -> dict[str, Any]:
     from swarm_mj.sim import run_scenario
 
     row: dict[str, Any] = {column_name(k): v for k, v in job.overrides}
-    row.update(seed=job.seed, dynamics=job.dynamics)
+    row.update(seed=job.seed, dynamics=job.dynamics, step=job.step)
     started = time.perf_counter()
     try:
         scenario = parse_scenario(job.text, job.file, dict(job.overrides))
@@ -138,7 +140,8 @@ def run_job(job: Job) -> dict[str, Any]:
 
 
 def columns(grid_keys: Sequence[str], expect: Sequence[str]) -> list[str]:
-    """The CSV's header: scenario, parameters, seed, dynamics, results, checks, worst values, metrics."""
+    """The CSV's header: scenario, parameters, seed, dynamics, step, results, checks, worst values,
+    metrics."""
     checks = [column_name(e) for e in expect]
     names = [SCENARIO_COLUMN, *(column_name(k) for k in grid_keys), *KEY_COLUMNS, *RESULT_COLUMNS,
              *(CHECK_PREFIX + c for c in checks), *(WORST_PREFIX + c for c in checks), *METRICS]
@@ -180,6 +183,8 @@ def _row_problem(row: list[str], header: list[str]) -> str | None:
         return f"seed {cell['seed']!r} is not an integer"
     if cell["dynamics"] not in DYNAMICS:
         return f"dynamics {cell['dynamics']!r} is not contact or ideal"
+    if cell["step"] not in STEPS:
+        return f"step {cell['step']!r} is not one of {', '.join(STEPS)}"
     if cell["status"] not in STATUSES:
         return f"status {cell['status']!r} is not one of {', '.join(STATUSES)}"
     if cell["passed"] not in ("True", "False"):
@@ -214,9 +219,9 @@ class SweepTable:
     bad: list[tuple[int, str]] = field(default_factory=list)
 
     def key(self, row: list[str]) -> tuple[str, ...]:
-        """The run a row holds: parameter values, seed, dynamics."""
+        """The run a row holds: parameter values, seed, dynamics, step."""
         return (*row[1 : self.header.index("seed")], row[self.header.index("seed")],
-                row[self.header.index("dynamics")])
+                row[self.header.index("dynamics")], row[self.header.index("step")])
 
 
 def read_table(path: Path) -> SweepTable | None:
@@ -278,8 +283,8 @@ def _number_first(text: str) -> tuple[int, float, str]:
 
 def _sort_key(table: SweepTable) -> Callable[[list[str]], tuple[Any, ...]]:
     def key(row: list[str]) -> tuple[Any, ...]:
-        *params, seed, dyn = table.key(row)
-        return (*(_number_first(p) for p in params), int(seed), dyn)
+        *params, seed, dyn, step = table.key(row)
+        return (*(_number_first(p) for p in params), int(seed), dyn, step)
 
     return key
 
@@ -482,7 +487,7 @@ def sweep(text: str, file: str, grid: dict[str, list[str]], seeds: Sequence[int]
 def _typed(name: str, text: str, parameters: set[str]) -> Any:
     """A cell as Python: numbers as int or float, True/False as bool, an empty cell as None (a
     check's ``n/a`` stays the string "n/a")."""
-    if name in ("scenario", "dynamics", "status", "error"):
+    if name in ("scenario", "dynamics", "step", "status", "error"):
         return text
     if text == "":
         return None
@@ -547,7 +552,7 @@ def summarize(path: Path, metric: str | None = None, parameter: str | None = Non
     lines = [f"{len(rows)} runs; pass rate {sum(r['passed'] == 'True' for r in rows) / len(rows):.0%}"]
     if table.cut is not None:
         lines.append(f"(line {table.cut[0]} was cut short and is not counted)")
-    for p in [*params, "dynamics"]:
+    for p in [*params, "dynamics", "step"]:
         lines.append(f"{p}:")
         for value in sorted({r[p] for r in rows}, key=_number_first):
             group = [r for r in rows if r[p] == value]

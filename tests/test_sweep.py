@@ -5,7 +5,7 @@ import csv
 import pytest
 
 from swarm_mj import ScenarioError
-from swarm_mj.sweep import jobs, parse_grid, run_job, split_values, summarize, sweep
+from swarm_mj.sweep import jobs, load_sweep, parse_grid, run_job, split_values, summarize, sweep
 
 TEXT = """
 robots: {count: 4, radius: 0.2}
@@ -225,7 +225,7 @@ def test_a_cut_header_starts_the_file_again(tmp_path):
     messages = []
     assert sweep(TEXT, "t.yaml", {}, [0], ["ideal"], out, workers=1, warn=messages.append) == (1, 0, 0)
     assert any("header was cut short" in m for m in messages)
-    assert out.read_text().startswith("scenario,seed,dynamics,status,")
+    assert out.read_text().startswith("scenario,seed,dynamics,step,status,")
     assert len(out.read_text().splitlines()) == 2
 
 
@@ -244,3 +244,15 @@ def test_a_check_that_cannot_apply_is_n_a_in_the_csv_and_the_sweep_reads_and_res
     assert rows["ideal"]["passed"] is True  # n/a counts neither for nor against
     assert sweep(text, "t.yaml", {}, [0], ["contact", "ideal"], out, workers=1) == (0, 0, 2)
     assert "pass rate 100%" in summarize(out, "min_distance")
+
+
+def test_a_row_names_its_step_and_a_resume_with_another_step_runs_its_own_rows(tmp_path):
+    # The step is a key column: resuming with another step does not mistake the rows of one for
+    # the other's (the same law, but a user comparing the two must get both).
+    out = tmp_path / "s.csv"
+    assert sweep(TEXT, "t.yaml", {}, [0], ["ideal"], out, workers=1, step="compiled") == (1, 0, 0)
+    assert sweep(TEXT, "t.yaml", {}, [0], ["ideal"], out, workers=1, step="compiled") == (0, 0, 1)
+    assert sweep(TEXT, "t.yaml", {}, [0], ["ideal"], out, workers=1, step="numpy") == (1, 0, 0)
+    rows = load_sweep(out)
+    assert sorted(r["step"] for r in rows) == ["compiled", "numpy"]
+    assert len({r["inside_fraction"] for r in rows}) == 1  # the same law: the same final metric
