@@ -417,19 +417,28 @@ def _run_seeds(args: argparse.Namespace, scenario: Scenario) -> int:
     """One row per seed: the observed value of every check; exit 1 if any seed fails."""
     from swarm_mj.sim import run_scenario
 
-    rows, summaries = [], []
     bar = None if args.quiet else Progress(f"{scenario.name} seeds", len(args.seeds), "seeds")
+    done: list[tuple[dict[str, object], list[str]]] = []  # (summary, table row) of each seed run
     for k, seed in enumerate(args.seeds):
-        result = run_scenario(scenario, dynamics=args.dynamics, seed=seed, duration=args.duration,
-                              step=args.step, controller=_controller(args.controller))
-        summaries.append(_summary(result, args))
-        cells = ["-" if c.observed is None else "n/a" if not c.applicable
-                 else f"{c.observed:.3g}{'' if c.passed else '!'}" for c in result.checks]
-        rows.append([str(seed), result.status, *cells, "PASS" if result.passed else "FAIL"])
-        if bar is not None:
-            passed = sum(r[-1] == "PASS" for r in rows)
-            bar.update(k + 1, f"{passed}/{k + 1} passed", force=True,
-                       plain=f"seed {seed}: {rows[-1][-1]} ({result.wall_time:.1f} s)")
+        try:  # an interrupt anywhere in a seed (its run, the model build, the bookkeeping) ends here
+            result = run_scenario(scenario, dynamics=args.dynamics, seed=seed, duration=args.duration,
+                                  step=args.step, controller=_controller(args.controller))
+            cells = ["-" if c.observed is None else "n/a" if not c.applicable
+                     else f"{c.observed:.3g}{'' if c.passed else '!'}" for c in result.checks]
+            done.append((_summary(result, args),  # one append: a seed is wholly in the table or not
+                         [str(seed), result.status, *cells, "PASS" if result.passed else "FAIL"]))
+            if bar is not None:
+                passed = sum(r[-1] == "PASS" for _, r in done)
+                bar.update(k + 1, f"{passed}/{k + 1} passed", force=True,
+                           plain=f"seed {seed}: {done[-1][1][-1]} ({result.wall_time:.1f} s)")
+        except KeyboardInterrupt:
+            if not done:
+                raise
+            break
+        if result.status == "interrupted":  # the user stopped it inside its step loop
+            break
+    summaries = [summary for summary, _ in done]
+    rows = [row for _, row in done]
     if bar is not None:
         bar.close()
     header = ["seed", "status", *[c.expectation.text for c in result.checks], "result"]
@@ -438,18 +447,21 @@ def _run_seeds(args: argparse.Namespace, scenario: Scenario) -> int:
           "values are the worst observed)")
     for row in [header, *rows]:
         print("  ".join(cell.ljust(w) for cell, w in zip(row, widths, strict=True)))
-    for seed, summary in zip(args.seeds, summaries, strict=True):
+    for seed, summary in zip(args.seeds[: len(summaries)], summaries, strict=True):
         if summary["message"]:
             print(f"  seed {seed}: {summary['message']}")
     passed = sum(r[-1] == "PASS" for r in rows)
     print(f"{passed}/{len(rows)} seeds passed")
+    if len(rows) < len(args.seeds):
+        print(f"swarm-mj: interrupted: {len(rows)} of {len(args.seeds)} seeds run (the last one "
+              "stopped part way if its status says interrupted)", file=sys.stderr)
     if args.summary:
         try:
             _write_json(args.summary, summaries)
         except OSError as err:
             _write_failed("--summary", args.summary, err, others=False)
             return EXIT_FAILED
-    return EXIT_OK if passed == len(rows) else EXIT_FAILED
+    return EXIT_OK if passed == len(rows) == len(args.seeds) else EXIT_FAILED
 
 
 def _run_one(args: argparse.Namespace, scenario: Scenario) -> int:
@@ -526,10 +538,18 @@ def cmd_compare(args: argparse.Namespace) -> int:
         result = compare(scenario, args.seeds, progress, step=args.step, controller=args.controller)
     finally:
         bar.close()
-    print(f"{scenario.name}: contact vs ideal over seeds {args.seeds[0]}-{args.seeds[-1]} "
-          f"({len(args.seeds)} seeds; mean ± standard deviation)")
+    print(f"{scenario.name}: contact vs ideal over seeds {result.seeds[0]}-{result.seeds[-1]} "
+          f"({len(result.seeds)} seeds; mean ± standard deviation)")
     print(format_table(result))
-    return _report_outputs(lambda: write_outputs(result, args.out, args.record_every), args.out)
+    code = _report_outputs(lambda: write_outputs(result, args.out, args.record_every), args.out)
+    return _interrupted_note(result.seeds, args.seeds) if result.interrupted else code
+
+
+def _interrupted_note(done: list[int], asked: list[int]) -> int:
+    """Say that a multi-seed command was stopped and what its table covers; exit 1."""
+    print(f"swarm-mj: interrupted during seed {asked[len(done)]}: the table covers the {len(done)} "
+          f"seed(s) done before it", file=sys.stderr)
+    return EXIT_FAILED
 
 
 def _seed_progress(bar: Progress, quiet: bool) -> Callable[[str], None]:
@@ -582,10 +602,11 @@ def _compare_controllers(args: argparse.Namespace, scenario: Scenario) -> int:
         result = compare_controllers(scenario, args.seeds, names, dynamics, progress)
     finally:
         bar.close()
-    print(f"{scenario.name}: {' vs '.join(names)} over seeds {args.seeds[0]}-{args.seeds[-1]} "
-          f"({len(args.seeds)} seeds; mean ± standard deviation; n/a: the law does not provide it)")
+    print(f"{scenario.name}: {' vs '.join(names)} over seeds {result.seeds[0]}-{result.seeds[-1]} "
+          f"({len(result.seeds)} seeds; mean ± standard deviation; n/a: the law does not provide it)")
     print(format_controller_table(result))
-    return _report_outputs(lambda: write_controller_outputs(result, args.out), args.out)
+    code = _report_outputs(lambda: write_controller_outputs(result, args.out), args.out)
+    return _interrupted_note(result.seeds, args.seeds) if result.interrupted else code
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:

@@ -145,6 +145,7 @@ class Comparison:
     divergence_onset: list[float]  # per seed: first t with mean divergence >= DIVERGENCE_MATTERS
     divergence_max: list[float]  # per seed, m
     first: dict[str, RunResult]  # the runs of the first seed
+    interrupted: bool = False  # Ctrl-C or SIGTERM stopped it: ``seeds`` are those done before
 
     def table(self) -> list[dict[str, Any]]:
         out = []
@@ -164,6 +165,24 @@ def _num(x: float) -> float:
     return round(float(x), 6)
 
 
+def _run(scenario: Scenario, dynamics: str, seed: int, step: StepName, controller: str | None) -> RunResult:
+    """One run of a comparison; a run that Ctrl-C or SIGTERM stopped inside its step loop (which
+    ends it as interrupted) raises KeyboardInterrupt, as one stopped outside it does."""
+    result = run_scenario(scenario, dynamics=dynamics, seed=seed, step=step,  # type: ignore[arg-type]
+                          controller=controller)
+    if result.status == "interrupted":
+        raise KeyboardInterrupt
+    return result
+
+
+def _stopped_at(whole: int) -> int:
+    """The seeds a comparison that the user stopped keeps: the ``whole`` ones done; with none
+    there is no table to keep, and the interrupt goes on up."""
+    if whole == 0:
+        raise KeyboardInterrupt
+    return whole
+
+
 def compare(
     scenario: Scenario, seeds: Sequence[int], progress: Callable[[str], None] | None = None,
     step: StepName = "compiled",
@@ -176,24 +195,32 @@ def compare(
     values = {dyn: np.full((len(seeds), len(rows)), np.nan) for dyn in DYNAMICS}
     onset, worst = [], []
     first: dict[str, RunResult] = {}
+    done = len(seeds)
+    whole = 0  # seeds wholly done
     for s, seed in enumerate(seeds):
-        runs = {dyn: run_scenario(scenario, dynamics=dyn, seed=seed, step=step,  # type: ignore[arg-type]
-                                  controller=controller)
-                for dyn in DYNAMICS}
-        for dyn, result in runs.items():
-            values[dyn][s] = [row.read(result) for row in rows]
-        t, mean_gap, max_gap = divergence(runs["contact"], runs["ideal"])
-        hit = np.flatnonzero(mean_gap >= DIVERGENCE_MATTERS)
-        onset.append(float(t[hit[0]]) if len(hit) else float("nan"))
-        worst.append(float(max_gap.max()) if len(max_gap) else float("nan"))
-        if s == 0:
-            first = runs
-        if progress:
-            progress(
-                f"seed {seed}: contact {runs['contact'].status}, ideal {runs['ideal'].status}, "
-                f"max divergence {worst[-1]:.3g} m"
-            )
-    return Comparison(scenario, list(seeds), rows, values, onset, worst, first)
+        try:  # an interrupt anywhere in a seed (a run, its bookkeeping, the progress line) ends here
+            runs = {dyn: _run(scenario, dyn, seed, step, controller) for dyn in DYNAMICS}
+            for dyn, result in runs.items():
+                values[dyn][s] = [row.read(result) for row in rows]
+            t, mean_gap, max_gap = divergence(runs["contact"], runs["ideal"])
+            hit = np.flatnonzero(mean_gap >= DIVERGENCE_MATTERS)
+            onset.append(float(t[hit[0]]) if len(hit) else float("nan"))
+            worst.append(float(max_gap.max()) if len(max_gap) else float("nan"))
+            if s == 0:
+                first = runs
+            whole = s + 1  # this seed is in the table from here on
+            if progress:
+                progress(
+                    f"seed {seed}: contact {runs['contact'].status}, ideal {runs['ideal'].status}, "
+                    f"max divergence {worst[-1]:.3g} m"
+                )
+        except KeyboardInterrupt:
+            done = _stopped_at(whole)
+            break
+    onset, worst = onset[:done], worst[:done]
+    values = {dyn: v[:done] for dyn, v in values.items()}
+    return Comparison(scenario, list(seeds[:done]), rows, values, onset, worst, first,
+                      interrupted=done < len(seeds))
 
 
 def format_table(cmp: Comparison) -> str:
@@ -366,6 +393,7 @@ class ControllerComparison:
     dynamics: list[str]
     rows: list[Figure]
     values: dict[tuple[str, str], NDArray[np.float64]]  # (controller, dynamics) -> (seeds, rows)
+    interrupted: bool = False  # Ctrl-C or SIGTERM stopped it: ``seeds`` are those done before
 
     def table(self) -> list[dict[str, Any]]:
         """One entry per (dynamics, figure): mean and spread per controller, and first - second."""
@@ -394,17 +422,26 @@ def compare_controllers(
     a fresh controller per run) in every dynamics, from the same initial states."""
     rows = figures(scenario)
     values = {(c, d): np.full((len(seeds), len(rows)), np.nan) for c in controllers for d in dynamics}
+    done = len(seeds)
+    whole = 0  # seeds wholly done
     for s, seed in enumerate(seeds):
-        notes = []
-        for name in controllers:
-            for dyn in dynamics:
-                result = run_scenario(scenario, dynamics=dyn, seed=seed, controller=name)  # type: ignore[arg-type]
-                values[(name, dyn)][s] = [row.read(result) for row in rows]
-                verdict = "PASS" if result.passed else "FAIL"
-                notes.append(f"{name}/{dyn} {verdict if result.status == 'completed' else result.status}")
-        if progress:
-            progress(f"seed {seed}: " + ", ".join(notes))
-    return ControllerComparison(scenario, list(seeds), list(controllers), list(dynamics), rows, values)
+        try:  # an interrupt anywhere in a seed ends the comparison with the seeds before it
+            notes = []
+            for name in controllers:
+                for dyn in dynamics:
+                    result = _run(scenario, dyn, seed, "compiled", name)
+                    values[(name, dyn)][s] = [row.read(result) for row in rows]
+                    verdict = "PASS" if result.passed else "FAIL"
+                    notes.append(f"{name}/{dyn} {verdict if result.status == 'completed' else result.status}")
+            whole = s + 1  # this seed is in the table from here on
+            if progress:
+                progress(f"seed {seed}: " + ", ".join(notes))
+        except KeyboardInterrupt:
+            done = _stopped_at(whole)
+            break
+    values = {key: v[:done] for key, v in values.items()}
+    return ControllerComparison(scenario, list(seeds[:done]), list(controllers), list(dynamics), rows, values,
+                                interrupted=done < len(seeds))
 
 
 def format_controller_table(cmp: ControllerComparison) -> str:

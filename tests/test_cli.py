@@ -95,3 +95,36 @@ def test_shipped_scenarios_are_package_data_and_load_by_name():
     assert load_scenario("smoke").robots.count == 12
     with pytest.raises(ScenarioError, match="shipped: .*smoke"):
         load_scenario("no_such_scenario")
+
+
+@pytest.mark.parametrize("command", [["run", "smoke", "--seeds", "0-199"],
+                                     ["compare", "smoke", "--seeds", "0-199"]], ids=["run", "compare"])
+def test_a_signal_stops_a_multi_seed_command_and_keeps_the_seeds_done(tmp_path, command):
+    # Ctrl-C (or SIGTERM) must stop the whole command, not only the seed in progress, and what the
+    # seeds before it gave is still printed and written.
+    args = [*command, "--summary", str(tmp_path / "s.json")] if command[0] == "run" else [
+        *command, "--out", str(tmp_path / "out")]
+    proc = _start(*args)
+    assert proc.stderr is not None
+    deadline = time.monotonic() + 120
+    seen = 0
+    while seen < 2 and time.monotonic() < deadline:  # two seeds done
+        line = proc.stderr.readline()
+        if not line:
+            break
+        seen += line.lstrip().startswith("seed ")
+    assert seen == 2, "no progress before the deadline"
+    proc.send_signal(signal.SIGTERM)
+    out, err = proc.communicate(timeout=120)
+    assert proc.returncode == 1, err
+    assert "Traceback" not in err and "interrupted" in err
+    if command[0] == "run":
+        assert (tmp_path / "s.json").exists(), out + err
+        done = json.loads((tmp_path / "s.json").read_text())
+        assert 2 <= len(done) < 200
+        assert "seeds passed" in out
+    else:
+        assert (tmp_path / "out" / "table.json").exists(), out + err
+        table = json.loads((tmp_path / "out" / "table.json").read_text())
+        assert 2 <= len(table["seeds"]) < 200
+        assert f"({len(table['seeds'])} seeds;" in out
