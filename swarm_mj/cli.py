@@ -481,7 +481,8 @@ def _run_one(args: argparse.Namespace, scenario: Scenario) -> int:
     outputs_ok = _write_outputs(args, result)
     print(f"{sc.name}  seed={sc.seed}  dynamics={sc.simulation.dynamics}  controller={sim.controller_name}  "
           f"status={result.status}  "
-          f"simulated={result.times[-1] if len(result.times) else 0:.2f} s  wall={result.wall_time:.1f} s")
+          f"simulated={result.times[-1] if len(result.times) else 0:.2f} s  wall={result.wall_time:.1f} s  "
+          f"cpu={result.cpu_time:.1f} s")
     if result.message:
         print(f"  {result.message}")
     width = max((len(c.expectation.text) for c in result.checks), default=10)

@@ -69,6 +69,8 @@ class RunResult:
         status: ``completed``, ``diverged`` or ``interrupted``.
         message: Why the run stopped early, or "".
         wall_time: Wall-clock seconds of the step loop.
+        cpu_time: CPU seconds of this process during the step loop (all its threads): on a shared
+            machine the steadier measure of what the loop costs.
         timings: Wall-clock seconds spent in each part of the loop: ``control`` (sensing, events and
             the control law), ``metrics``, ``plant`` (the unknown forces) and ``physics`` (mj_step).
     """
@@ -91,6 +93,7 @@ class RunResult:
     status: Status = "completed"
     message: str = ""
     wall_time: float = 0.0
+    cpu_time: float = 0.0
     timings: dict[str, float] = field(default_factory=dict)
 
     def __repr__(self) -> str:
@@ -137,6 +140,7 @@ class RunResult:
             "passed": self.passed,
             "simulated_time": float(self.times[-1]) if len(self.times) else 0.0,
             "wall_time": self.wall_time,
+            "cpu_time": round(self.cpu_time, 6),
             "timings": {part: round(seconds, 6) for part, seconds in self.timings.items()},
             "checks": [
                 {"check": c.expectation.text, "passed": c.passed if c.applicable else "n/a",
@@ -368,6 +372,7 @@ class Simulation:
         clock = wallclock.perf_counter
         spent = {"control": 0.0, "metrics": 0.0, "plant": 0.0, "physics": 0.0}  # s, per part of the loop
         started = wallclock.perf_counter()
+        cpu_started = wallclock.process_time()
         last_report = started
         # MuJoCo prints warnings to stderr by default; the run reports them in its own message.
         previous_handler = mujoco.get_mju_user_warning()
@@ -473,6 +478,7 @@ class Simulation:
             mujoco.set_mju_user_warning(previous_handler)
             getattr(self.controller, "finish", lambda: None)()  # work still in flight
         wall = wallclock.perf_counter() - started
+        cpu = wallclock.process_time() - cpu_started
         n = sc.robots.count
         group_refs = np.asarray(refs).reshape(-1, n_groups, 2)
         group_regions = np.asarray(shapes).reshape(-1, n_groups, 5)
@@ -494,6 +500,7 @@ class Simulation:
             status=status,
             message=message,
             wall_time=wall,
+            cpu_time=cpu,
             timings=spent,
         )
         result.checks = [self._check(parse_expectation(e), result) for e in sc.expect]

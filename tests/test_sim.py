@@ -242,3 +242,9 @@ def test_a_sample_period_divides_the_memory_of_the_kept_samples(small_text):
     every = estimate_memory(parse_scenario(small_text, "s.yaml"))["recorded samples"]
     tenth = estimate_memory(parse_scenario(small_text, "s.yaml", {"simulation.sample_period": "0.1"}))
     assert tenth["recorded samples"] < every / 9
+
+
+def test_a_run_reports_its_cpu_time(small):
+    result = Simulation(small, duration=0.5).run()
+    assert 0 < result.cpu_time  # process CPU seconds of the loop (the measure on a shared machine)
+    assert result.summary()["cpu_time"] == round(result.cpu_time, 6)
