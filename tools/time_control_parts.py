@@ -21,12 +21,11 @@ import argparse
 import dataclasses
 import importlib.util
 import sys
-import time
 from pathlib import Path
 from types import ModuleType
 
 import numpy as np
-from time_control_step import capture  # tools/ is on the path when run as a script
+from time_control_step import capture, median_call  # tools/ is on the path when run as a script
 
 from swarm_mj import compiled
 from swarm_mj import controller as ctl
@@ -47,15 +46,6 @@ def load(path: str) -> ModuleType:
     sys.modules[spec.name] = module  # numba's cache names the module its kernels belong to
     spec.loader.exec_module(module)
     return module
-
-
-def median_call(step, params, state, obs, dt, repeats: int) -> float:
-    times = []
-    for _ in range(repeats):
-        t = time.process_time()
-        step(params, state, obs, dt, in_place=True)
-        times.append(time.process_time() - t)
-    return float(np.median(times))
 
 
 def main() -> None:

@@ -38,15 +38,20 @@ def capture(n: int, seconds: float) -> tuple:
     return last[0]
 
 
-def per_call(step, params, state, obs, dt, repeats: int) -> float:
-    state = ctl.ControllerState(state.weights.copy(order="K"), state.ranges.copy())
-    step(params, state, obs, dt, in_place=True)  # JIT or cache load, first-touch of the memory
+def median_call(step, params, state, obs, dt, repeats: int) -> float:
+    """Median CPU seconds of ``repeats`` in-place calls of ``step`` on these inputs."""
     times = []
     for _ in range(repeats):
         t = time.process_time()
         step(params, state, obs, dt, in_place=True)
         times.append(time.process_time() - t)
     return float(np.median(times))
+
+
+def per_call(step, params, state, obs, dt, repeats: int) -> float:
+    state = ctl.ControllerState(state.weights.copy(order="K"), state.ranges.copy())
+    step(params, state, obs, dt, in_place=True)  # JIT or cache load, first-touch of the memory
+    return median_call(step, params, state, obs, dt, repeats)
 
 
 def main() -> None:
