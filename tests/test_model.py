@@ -5,6 +5,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 import pytest
+from shipped import shipped_params
 
 from swarm_mj import load_scenario, parse_scenario
 from swarm_mj.model import build_spec, index_model, model_xml
@@ -60,7 +61,7 @@ def test_keyframe_holds_the_seed_start_state():
     assert np.min(np.linalg.norm(p[:, None] - p[None], axis=2)[np.triu_indices(3, 1)]) >= 1.0
 
 
-@pytest.mark.parametrize("path", SHIPPED, ids=[p.stem for p in SHIPPED])
+@pytest.mark.parametrize("path", shipped_params())
 def test_checked_in_models_equal_what_the_builder_makes(path):
     model_file = ROOT / "models" / f"{path.stem}.xml"
     assert model_file.exists(), f"run: swarm-mj model {path} -o {model_file}"
@@ -68,7 +69,7 @@ def test_checked_in_models_equal_what_the_builder_makes(path):
     mujoco.MjModel.from_xml_path(str(model_file))  # and it loads as MJCF
 
 
-@pytest.mark.parametrize("path", SHIPPED, ids=[p.stem for p in SHIPPED])
+@pytest.mark.parametrize("path", shipped_params())
 def test_shipped_models_open_at_their_start(path):
     """Loaded without its keyframe (mj_resetData), a model file is the start state: no contact,
     positions equal to the keyframe's, and a light and a camera to look at it with."""
@@ -80,8 +81,11 @@ def test_shipped_models_open_at_their_start(path):
     idx = index_model(model, n, 0)
     np.testing.assert_allclose(data.qpos, model.key("start").qpos, atol=1e-5)  # 6 digits in the XML
     p = data.qpos[idx.qpos]  # (N, 2)
-    gaps = np.linalg.norm(p[:, None] - p[None], axis=2)[np.triu_indices(n, 1)]
-    assert gaps.min() >= 2 * model.geom_size[idx.robot_geom, 0].max()
+    touching = 2 * model.geom_size[idx.robot_geom, 0].max()
+    # the closest pair, brute force in blocks of rows (10,000 robots: no 800 MB matrix)
+    closest = min(np.linalg.norm(p[k:k + 500, None] - p[None], axis=2)[
+        np.arange(min(500, n - k))[:, None] < np.arange(n)[None, :] - k].min() for k in range(0, n - 1, 500))
+    assert closest >= touching
     assert model.nlight >= 1 and model.ncam >= 1
     assert (model.vis.global_.offwidth, model.vis.global_.offheight) == (1280, 720)
 

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from shipped import shipped_params
 
 from swarm_mj import load_scenario, run_scenario
 from swarm_mj.cli import main
@@ -17,7 +18,7 @@ ROOT = Path(__file__).resolve().parent.parent
 SHIPPED = sorted((ROOT / "scenarios").glob("*.yaml"))
 
 
-@pytest.mark.parametrize("path", SHIPPED, ids=[p.stem for p in SHIPPED])
+@pytest.mark.parametrize("path", shipped_params())
 def test_shipped_scenario_loads_and_compiles(path):
     sc = load_scenario(path)
     model = build_spec(sc).compile()
@@ -78,3 +79,22 @@ def test_shapes_fills_each_compound_shape_at_its_checkpoint():
         assert not regions.is_basic(region)
         rel = result.positions[k] - result.ref_positions[k]
         assert np.mean(regions.distance(region, rel)[0] <= 0.05 * region.size) >= 0.95
+
+
+@pytest.mark.slow
+def test_narrow_space_10k_starts_within_its_memory_and_keeps_a_sample_every_0_2_s():
+    """The whole 310 s run takes about an hour of CPU (README "Narrow space at 10,000 robots"); its
+    first second here: 10,000 robots step, no robot starts inside another or a wall, and the run
+    keeps one sample per 0.2 s (every 20th control step), which is what lets it fit in memory."""
+    from swarm_mj.config import estimate_memory
+    from swarm_mj.inputs import LIMITS
+
+    sc = load_scenario(ROOT / "scenarios" / "narrow_space_10k.yaml")
+    assert sc.robots.count == 10_000
+    assert sum(estimate_memory(sc).values()) / 1e6 < LIMITS["memory_mb"].value()
+    result = run_scenario(sc, duration=1.0)
+    assert result.status == "completed", result.message
+    np.testing.assert_allclose(result.times, np.arange(0.0, 1.0 + 1e-9, 0.2), atol=1e-12)
+    assert result.positions.shape == (6, 10_000, 2)
+    assert result.metrics["min_distance"][0] >= 0.6 - 1e-9  # the start's min_separation
+    assert result.metrics["wall_penetrations"].max() == 0
