@@ -1,11 +1,16 @@
-# NOT SHIPPED (not in scenarios/): a design for issue #13's narrow_space_10k, never run to its end.
-# The loader refuses it under the default memory limit: the step loop keeps every control sample
-# of every robot (31,001 samples x 10,000 robots, about 13 GB in lists and as much again as
-# arrays; the estimate says 31 GB), so it needs a stored-sample period longer than the control
-# period before it can run on a 24 GB machine. With the numpy control step it would also take
-# about two hours of CPU here (README "Performance").
+# NOT SHIPPED (not in scenarios/): issue #13's narrow_space_10k, run once to its end, and it fails
+# 4 of its 22 checks (README "Narrow space at 10,000 robots"; seed 0, contact, 79 min of wall
+# time on a shared 2-core machine):
+#   - empty_circle 2.05 and 2.19 spacings at t = 200 and 300 s (the bound 1.8 is narrow_space's,
+#     set on 100 robots; the largest hole among 10,000 robots is an extreme of many more);
+#   - robot_robot_contacts 2 at t = 128.8 s and min_distance 0.388 m at t = 144 s, while the
+#     circle is pressed into the ellipse (t = 110-150 s);
+#   - everything else holds: inside 1.00 / 1.00 / 0.975, mean rho^2 0.53 / 0.45 / 0.57, rim share
+#     0.22 / 0.16 / 0.29, empty area <= 0.0006, no robot in or against a wall.
+# It keeps a sample every 0.2 s (simulation.sample_period): every control step of 10,000 robots
+# for 310 s would need 31 GB.
 #
-# Paper §4.1 at 100 times the robots: narrow_space (100 robots) with every length scaled by
+# It is narrow_space (100 robots) with every length scaled by
 # k = sqrt(10,000 / 100) = 10, so the density (robots per m^2) is the paper's and the robots
 # themselves (radius, mass, force limit) are unchanged. The controller is the same (no controller
 # section): its adaptive detection range follows the density, which does not change.
@@ -46,6 +51,7 @@ simulation:
   timestep: 0.002       # s, unchanged: the robots' dynamics are the same
   control_period: 0.01  # s
   duration: 310.0       # s, 31 s x 10
+  sample_period: 0.2    # s: 1,551 kept samples of 10,000 robots (every control step: 31,001, 31 GB)
 figure_times: [0.0, 100.0, 200.0, 300.0]
 # narrow_space's checks at 10 times its check times, with the same bounds: a filled circle,
 # ellipse and circle, no robot in a wall, no two robots touching once formed.

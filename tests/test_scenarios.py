@@ -83,13 +83,14 @@ def test_shapes_fills_each_compound_shape_at_its_checkpoint():
 
 @pytest.mark.slow
 def test_narrow_space_10k_starts_within_its_memory_and_keeps_a_sample_every_0_2_s():
-    """The whole 310 s run takes about an hour of CPU (README "Narrow space at 10,000 robots"); its
-    first second here: 10,000 robots step, no robot starts inside another or a wall, and the run
-    keeps one sample per 0.2 s (every 20th control step), which is what lets it fit in memory."""
+    """The design of docs/narrow_space_10k.yaml (not shipped: its whole 310 s run fails 4 of its 22
+    checks, README "Narrow space at 10,000 robots"); its first second here: 10,000 robots step, no
+    robot starts inside another or a wall, and the run keeps one sample per 0.2 s (every 20th
+    control step), which is what lets it fit in memory."""
     from swarm_mj.config import estimate_memory
     from swarm_mj.inputs import LIMITS
 
-    sc = load_scenario(ROOT / "scenarios" / "narrow_space_10k.yaml")
+    sc = load_scenario(ROOT / "docs" / "narrow_space_10k.yaml")
     assert sc.robots.count == 10_000
     assert sum(estimate_memory(sc).values()) / 1e6 < LIMITS["memory_mb"].value()
     result = run_scenario(sc, duration=1.0)
