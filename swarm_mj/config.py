@@ -788,9 +788,9 @@ def estimate_memory(s: Scenario) -> dict[str, float]:
     - Model: MuJoCo's model and data, about 20 kB per robot.
     - Neighbour pairs: at most every robot within reach of another, at the densest packing of
       discs of the robots' radius (2 sqrt(3) r^2 per robot); about 100 bytes per pair.
-    - Compiled kernels: loading numba's cached machine code adds about 39 MB to a process once,
-      whatever the scenario: 35 MB with the first kernels (LLVM's runtime,
-      ``swarm_mj.plant_kernels.warm_up``) and 4 MB more with the compiled control step's.
+    - Compiled kernels: loading numba's cached machine code adds about 51 MB to a process once,
+      whatever the scenario (the plant's, the metrics' and the control step's kernels; measured as
+      the peak growth of a 2-robot, 0.05 s run: 51.1-51.2 MB).
     """
     n = s.robots.count
     sim, c = s.simulation, s.controller
@@ -807,7 +807,7 @@ def estimate_memory(s: Scenario) -> dict[str, float]:
         "RBF network": 48.0 * n * centres + 200.0 * centres,
         "model": 20e3 * (n + len(s.walls) + _pillar_count(s)),
         "neighbour pairs": 100.0 * pairs,
-        "compiled kernels": 40e6,
+        "compiled kernels": 52e6,
     }
 
 
