@@ -1,6 +1,6 @@
-# NOT SHIPPED (not in scenarios/): issue #13's narrow_space_10k, run once to its end, and it fails
-# 4 of its 22 checks (README "Narrow space at 10,000 robots"; seed 0, contact, 79 min of wall
-# time on a shared 2-core machine):
+# NOT SHIPPED (not in scenarios/): issue #13's narrow_space_10k, run to its end, and it fails 4
+# of its 22 checks (README "Narrow space at 10,000 robots"; seed 0, contact, 29 min of CPU with
+# the compiled metrics, 79 min of wall time before them on a loaded machine):
 #   - empty_circle 2.05 and 2.19 spacings at t = 200 and 300 s (the bound 1.8 is narrow_space's,
 #     set on 100 robots; the largest hole among 10,000 robots is an extreme of many more);
 #   - robot_robot_contacts 2 at t = 128.8 s and min_distance 0.388 m at t = 144 s, while the
