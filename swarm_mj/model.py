@@ -35,11 +35,16 @@ Names are systematic: ``swarm`` (the robots' static parent body), ``robot{i}`` (
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import os
+import signal
+import threading
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any, TypeVar
 
 import mujoco
 import numpy as np
@@ -62,6 +67,48 @@ _SOLVERS = {"CG": mujoco.mjtSolver.mjSOL_CG, "Newton": mujoco.mjtSolver.mjSOL_NE
             "PGS": mujoco.mjtSolver.mjSOL_PGS}
 
 
+_F = TypeVar("_F", bound=Callable[..., Any])
+
+
+def _signals_held(func: _F) -> _F:
+    """Hold SIGINT and SIGTERM while ``func`` builds with MuJoCo's bindings; deliver them after.
+
+    The interrupt handlers raise KeyboardInterrupt wherever Python checks for signals, and numpy
+    does while the bindings convert an argument (``spec.option.gravity = [0, 0, 0]``): the
+    bindings then report the interrupt as a TypeError ("incompatible function arguments"), a
+    traceback instead of a stopped run. While ``func`` runs, a signal is only noted; when it
+    returns, the handler that was in place gets it (a KeyboardInterrupt there, or the default
+    action). Masking the signal would not do: another thread of the process (numba's, BLAS's)
+    takes it, and Python still runs the handler in the main thread. Only the main thread can
+    change handlers (and only it runs them).
+    """
+
+    @functools.wraps(func)
+    def held(*args: Any, **kwargs: Any) -> Any:
+        if threading.current_thread() is not threading.main_thread():
+            return func(*args, **kwargs)
+        pending: list[int] = []
+        kinds = (signal.SIGINT, signal.SIGTERM)
+        previous = {k: signal.signal(k, lambda signum, frame: pending.append(signum)) for k in kinds}
+        try:
+            return func(*args, **kwargs)
+        finally:
+            for k, handler in previous.items():
+                signal.signal(k, handler)
+            if pending:
+                _deliver(pending[0], previous[pending[0]])
+
+    return held  # type: ignore[return-value]
+
+
+def _deliver(signum: int, handler: Any) -> None:
+    """Hand a held signal to the handler that was in place."""
+    if callable(handler):
+        handler(signum, None)  # Python's SIGINT handler and the CLI's SIGTERM one raise here
+    elif handler == signal.SIG_DFL:
+        os.kill(os.getpid(), signum)  # the default action (SIGTERM: the process ends)
+
+
 def _start_area(scenario: Scenario) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Lower and upper corners of the box holding every group's start area, m."""
     areas = [g.initial for g in scenario.group_list()]
@@ -78,6 +125,7 @@ def camera_height(scenario: Scenario) -> float:
     return float(max(half_h, half_w / aspect) / np.tan(np.radians(CAMERA_FOVY) / 2))
 
 
+@_signals_held
 def build_spec(scenario: Scenario, keyframe: bool = True, place: bool = True) -> mujoco.MjSpec:
     """Build the model of a scenario. Pure: the same scenario gives the same spec.
 
@@ -245,6 +293,7 @@ def _store_cached(model: mujoco.MjModel, path: Path, key: str) -> None:
     write_text(path.with_suffix(".json"), json.dumps(meta, indent=1))
 
 
+@_signals_held
 def compiled_model(scenario: Scenario) -> mujoco.MjModel:
     """The compiled model for a run: robots at the origin (the run sets its start state in qpos; see
     the module docstring).
@@ -315,6 +364,7 @@ def index_model(model: mujoco.MjModel, n_robots: int, n_walls: int) -> ModelInde
     )
 
 
+@_signals_held
 def model_xml(scenario: Scenario) -> str:
     """The MJCF text of a scenario's model, as written to ``models/``."""
     return build_spec(scenario).to_xml()

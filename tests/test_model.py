@@ -203,3 +203,34 @@ def test_the_cache_can_be_turned_off(small_cache, monkeypatch):
     assert compiled_model(parse_scenario(WALLED, "w.yaml")).nbody == 6  # robots, wall, swarm, world
     assert list(small_cache.iterdir()) == []
     assert not (Path.cwd() / "off").exists()
+
+
+def test_a_signal_during_the_build_is_delivered_after_it_as_an_interrupt():
+    # Raised inside the bindings' argument conversion, an interrupt became a TypeError traceback:
+    # the build holds SIGINT and SIGTERM and they arrive, as KeyboardInterrupt, once it returns.
+    import os
+    import signal
+
+    from swarm_mj.model import compiled_model
+
+    sc = parse_scenario("robots: {count: 3}\ninitial: {size: [6.0, 6.0]}\n", "s.yaml")
+    calls = []
+    real = build_spec.__wrapped__  # the unheld body
+
+    def build_and_signal(*args, **kwargs):
+        os.kill(os.getpid(), signal.SIGTERM)  # arrives in the middle of the build
+        calls.append("built")
+        return real(*args, **kwargs)
+
+    import swarm_mj.model as model_module
+    from swarm_mj.cli import _sigterm  # the command line's handler: SIGTERM as KeyboardInterrupt
+
+    original, handler = model_module.build_spec, signal.signal(signal.SIGTERM, _sigterm)
+    model_module.build_spec = model_module._signals_held(build_and_signal)
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            compiled_model(sc)
+    finally:
+        model_module.build_spec = original
+        signal.signal(signal.SIGTERM, handler)
+    assert calls == ["built"]  # the build ran to its end before the interrupt was raised
