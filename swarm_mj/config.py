@@ -776,6 +776,22 @@ def _check_limits(s: Scenario, conv: _Converter, where: tuple[str | int, ...] | 
             f"the run needs about {total / 1e6:.0f} MB ({detail}; {s.robots.count} robots)"))
 
 
+def kernels_load() -> float:
+    """Bytes that loading swarm_mj's cached numba kernels adds to a process, by numba's version.
+
+    Measured as the peak growth of a 2-robot, 0.05 s run (``tests/test_hostile.py``'s method):
+    39-51 MB with numba 0.68.1, 25 MB with 0.60.0 (the lowest release pyproject allows). Read from
+    the installed package's metadata: the configuration does not import numba.
+    """
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        major_minor = tuple(int(x) for x in version("numba").split(".")[:2])
+    except (PackageNotFoundError, ValueError):
+        return 52e6
+    return 28e6 if major_minor <= (0, 60) else 52e6
+
+
 def estimate_memory(s: Scenario) -> dict[str, float]:
     """Bytes a run of the scenario needs at its peak, by part: an upper bound within about 2x of
     what runs measured (tests/test_hostile.py checks both sides; the README has the figures).
@@ -788,9 +804,8 @@ def estimate_memory(s: Scenario) -> dict[str, float]:
     - Model: MuJoCo's model and data, about 20 kB per robot.
     - Neighbour pairs: at most every robot within reach of another, at the densest packing of
       discs of the robots' radius (2 sqrt(3) r^2 per robot); about 100 bytes per pair.
-    - Compiled kernels: loading numba's cached machine code adds about 51 MB to a process once,
-      whatever the scenario (the plant's, the metrics' and the control step's kernels; measured as
-      the peak growth of a 2-robot, 0.05 s run: 51.1-51.2 MB).
+    - Compiled kernels: loading numba's cached machine code adds to a process once, whatever the
+      scenario (the plant's, the metrics' and the control step's kernels): :func:`kernels_load`.
     """
     n = s.robots.count
     sim, c = s.simulation, s.controller
@@ -807,7 +822,7 @@ def estimate_memory(s: Scenario) -> dict[str, float]:
         "RBF network": 48.0 * n * centres + 200.0 * centres,
         "model": 20e3 * (n + len(s.walls) + _pillar_count(s)),
         "neighbour pairs": 100.0 * pairs,
-        "compiled kernels": 52e6,
+        "compiled kernels": kernels_load(),
     }
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -9,6 +10,7 @@ import yaml
 
 from swarm_mj import ScenarioError, load_scenario
 from swarm_mj.cli import main
+from swarm_mj.config import kernels_load
 from swarm_mj.inputs import LIMITS
 
 CORPUS = Path(__file__).resolve().parent / "bad_scenarios"
@@ -24,7 +26,12 @@ def _default_limits(monkeypatch):
 
 
 def _expected(path: Path) -> str:
-    return EXPECTED[path.name].replace("{path}", str(path))
+    """The file's message: its path, and the kernels' share of a memory estimate, which depends
+    on numba's version (``config.kernels_load``): ``{kernels}`` is it in MB and
+    ``{with_kernels:T}`` a total of T MB without it."""
+    kernels = round(kernels_load() / 1e6)
+    text = EXPECTED[path.name].replace("{path}", str(path)).replace("{kernels}", str(kernels))
+    return re.sub(r"\{with_kernels:([0-9]+)\}", lambda m: str(int(m.group(1)) + kernels), text)
 
 
 def test_every_file_has_an_expected_message():
