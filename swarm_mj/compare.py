@@ -175,12 +175,11 @@ def _run(scenario: Scenario, dynamics: str, seed: int, step: StepName, controlle
     return result
 
 
-def _stopped_at(whole: int) -> int:
-    """The seeds a comparison that the user stopped keeps: the ``whole`` ones done; with none
-    there is no table to keep, and the interrupt goes on up."""
+def _stopped_at(whole: int) -> None:
+    """A comparison the user stopped keeps the ``whole`` seeds done; with none there is no table
+    to keep, and the interrupt goes on up."""
     if whole == 0:
         raise KeyboardInterrupt
-    return whole
 
 
 def compare(
@@ -195,7 +194,6 @@ def compare(
     values = {dyn: np.full((len(seeds), len(rows)), np.nan) for dyn in DYNAMICS}
     onset, worst = [], []
     first: dict[str, RunResult] = {}
-    done = len(seeds)
     whole = 0  # seeds wholly done
     for s, seed in enumerate(seeds):
         try:  # an interrupt anywhere in a seed (a run, its bookkeeping, the progress line) ends here
@@ -215,12 +213,12 @@ def compare(
                     f"max divergence {worst[-1]:.3g} m"
                 )
         except KeyboardInterrupt:
-            done = _stopped_at(whole)
+            _stopped_at(whole)
             break
-    onset, worst = onset[:done], worst[:done]
-    values = {dyn: v[:done] for dyn, v in values.items()}
-    return Comparison(scenario, list(seeds[:done]), rows, values, onset, worst, first,
-                      interrupted=done < len(seeds))
+    onset, worst = onset[:whole], worst[:whole]
+    values = {dyn: v[:whole] for dyn, v in values.items()}
+    return Comparison(scenario, list(seeds[:whole]), rows, values, onset, worst, first,
+                      interrupted=whole < len(seeds))
 
 
 def format_table(cmp: Comparison) -> str:
@@ -422,7 +420,6 @@ def compare_controllers(
     a fresh controller per run) in every dynamics, from the same initial states."""
     rows = figures(scenario)
     values = {(c, d): np.full((len(seeds), len(rows)), np.nan) for c in controllers for d in dynamics}
-    done = len(seeds)
     whole = 0  # seeds wholly done
     for s, seed in enumerate(seeds):
         try:  # an interrupt anywhere in a seed ends the comparison with the seeds before it
@@ -437,11 +434,11 @@ def compare_controllers(
             if progress:
                 progress(f"seed {seed}: " + ", ".join(notes))
         except KeyboardInterrupt:
-            done = _stopped_at(whole)
+            _stopped_at(whole)
             break
-    values = {key: v[:done] for key, v in values.items()}
-    return ControllerComparison(scenario, list(seeds[:done]), list(controllers), list(dynamics), rows, values,
-                                interrupted=done < len(seeds))
+    values = {key: v[:whole] for key, v in values.items()}
+    return ControllerComparison(scenario, list(seeds[:whole]), list(controllers), list(dynamics), rows,
+                                values, interrupted=whole < len(seeds))
 
 
 def format_controller_table(cmp: ControllerComparison) -> str:

@@ -293,7 +293,6 @@ def _store_cached(model: mujoco.MjModel, path: Path, key: str) -> None:
     write_text(path.with_suffix(".json"), json.dumps(meta, indent=1))
 
 
-@_signals_held
 def compiled_model(scenario: Scenario) -> mujoco.MjModel:
     """The compiled model for a run: robots at the origin (the run sets its start state in qpos; see
     the module docstring).
@@ -364,7 +363,6 @@ def index_model(model: mujoco.MjModel, n_robots: int, n_walls: int) -> ModelInde
     )
 
 
-@_signals_held
 def model_xml(scenario: Scenario) -> str:
     """The MJCF text of a scenario's model, as written to ``models/``."""
     return build_spec(scenario).to_xml()
