@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import dataclasses
 import difflib
+import functools
 import math
 import re
 import types
@@ -776,6 +777,7 @@ def _check_limits(s: Scenario, conv: _Converter, where: tuple[str | int, ...] | 
             f"the run needs about {total / 1e6:.0f} MB ({detail}; {s.robots.count} robots)"))
 
 
+@functools.lru_cache(maxsize=1)
 def kernels_load() -> float:
     """Bytes that loading swarm_mj's cached numba kernels adds to a process, by numba's version.
 

@@ -28,7 +28,7 @@ def main() -> None:
     print("robots  step_ms  deferred_critical_ms  update_wait_ms  ratio")
     for n in (int(x) for x in args.robots.split(",")):
         params, state, obs, dt = capture(n, args.seconds)
-        state = ctl.ControllerState(state.weights.copy(), state.ranges.copy())
+        state = ctl.ControllerState(state.weights.copy(order="K"), state.ranges.copy())  # the loop's layout
         plain, deferred, waits = [], [], []
         compiled.step(params, state, obs, dt, in_place=True)
         compiled.step_deferred(params, state, obs, dt)
