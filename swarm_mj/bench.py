@@ -44,6 +44,7 @@ import numpy as np
 
 from swarm_mj.atomic import write_text
 from swarm_mj.config import InitialConfig, RegionConfig, RobotsConfig, Scenario, SimulationConfig
+from swarm_mj.controller import ControllerParams
 from swarm_mj.sim import Simulation
 
 BASE_ROBOTS = 100
@@ -54,8 +55,11 @@ PACKED_SEPARATION = 0.45  # m, the packed start's minimum separation (robot diam
 PACKED_SPEED = 0.5  # m/s per axis, the packed start's largest speed
 
 
-def scaled_scenario(n: int, seconds: float, packed: bool = False) -> Scenario:
+def scaled_scenario(n: int, seconds: float, packed: bool = False,
+                    controller: ControllerParams | None = None) -> Scenario:
     """The narrow-space start at the paper's density for n robots (no walls, one circle).
+
+    ``controller`` replaces the default law's parameters (``swarm-mj bench --set controller.KEY=V``).
 
     With ``packed`` the robots start PACKED_SEPARATION apart at up to PACKED_SPEED in a square of
     side 0.6 sqrt(N) m and the circle is the one a hexagonal packing at the robots' own diameter
@@ -80,6 +84,7 @@ def scaled_scenario(n: int, seconds: float, packed: bool = False) -> Scenario:
         initial=initial,
         regions=(RegionConfig(shape="circle", radius=radius),),
         simulation=SimulationConfig(duration=seconds),
+        controller=controller or ControllerParams(),
     )
 
 
@@ -165,14 +170,15 @@ def _record_costs(result: Any, steps: int) -> dict[str, float]:
             "record_s": max(whole - fixed, 0.0) / steps}
 
 
-def bench_size(n: int, seconds: float, repeats: int, warmup: float, packed: bool = False) -> dict[str, Any]:
+def bench_size(n: int, seconds: float, repeats: int, warmup: float, packed: bool = False,
+               controller: ControllerParams | None = None) -> dict[str, Any]:
     """Measure one robot count: per-step medians (CPU s) and ratios to the floor, over repeats.
 
     Each repeat is one run of ``warmup + seconds`` simulated seconds; the first ``warmup`` seconds
     (compiling, caches, the robots' start at up to 4 m/s) are not timed. The ratios are
     taken within each repeat, then the median over repeats is reported.
     """
-    scenario = scaled_scenario(n, warmup + seconds, packed=packed)
+    scenario = scaled_scenario(n, warmup + seconds, packed=packed, controller=controller)
     t0 = time.perf_counter()
     Simulation(scenario)  # first build: compile (or load the cached model) and sample the start
     build_s = time.perf_counter() - t0
@@ -245,10 +251,14 @@ def solver_jam(solvers: Sequence[str] = ("CG", "Newton"), frictions: Sequence[fl
 
 
 def run_bench(sizes: Sequence[int], seconds: float = 1.0, repeats: int = 3, warmup: float = 1.0,
-              progress: Callable[[str], None] | None = None, packed: bool = False) -> dict[str, Any]:
+              progress: Callable[[str], None] | None = None, packed: bool = False,
+              controller: ControllerParams | None = None,
+              overrides: dict[str, str] | None = None) -> dict[str, Any]:
+    """Every size in ``sizes``; ``controller`` (from ``overrides``, kept in the JSON) replaces the
+    default law's parameters."""
     rows = []
     for n in sizes:
-        rows.append(bench_size(n, seconds, repeats, warmup, packed=packed))
+        rows.append(bench_size(n, seconds, repeats, warmup, packed=packed, controller=controller))
         if progress:
             r = rows[-1]
             progress(f"{n} robots: loop {r['loop_over_floor']:.2f}x floor "
@@ -260,7 +270,9 @@ def run_bench(sizes: Sequence[int], seconds: float = 1.0, repeats: int = 3, warm
                     "cpus": os.cpu_count(), "python": platform.python_version()},
         "versions": {"mujoco": mujoco.__version__, "numpy": np.__version__},
         "settings": {"seconds": seconds, "repeats": repeats, "warmup": warmup, "packed": packed,
-                     "simulation": dataclasses.asdict(SimulationConfig())},
+                     "simulation": dataclasses.asdict(SimulationConfig()),
+                     "overrides": dict(overrides or {}),
+                     "controller": dataclasses.asdict(controller or ControllerParams())},
         "sizes": rows,
     }
 

@@ -29,6 +29,7 @@ from swarm_mj.config import (
     ScenarioError,
     check_run,
     load_scenario,
+    parse_scenario,
     scenario_path,
 )
 from swarm_mj.control_api import load_controller
@@ -36,6 +37,7 @@ from swarm_mj.inputs import LIMITS, InputError, check_regular, clip
 from swarm_mj.progress import Progress
 
 if TYPE_CHECKING:
+    from swarm_mj.controller import ControllerParams
     from swarm_mj.sim import ProgressFn, RunResult
 
 # Seconds of wall time between progress reports of one run: often for a bar, rarely for logs.
@@ -188,6 +190,10 @@ def _parser() -> argparse.ArgumentParser:
                        help="a swarm pressed together (about one contact per robot) instead of the "
                             "spread narrow-space start (no contacts); at 1,000 robots it diverges "
                             "within the warm-up")
+    bench.add_argument("--set", action="append", default=[], metavar="controller.KEY=VALUE",
+                       dest="overrides",
+                       help="replace one of the law's parameters (repeatable; the controller section's "
+                            "keys, as in a scenario file), e.g. controller.rbf_width=9")
     bench.add_argument("--out", type=Path, default=Path("bench.json"), metavar="FILE.json")
     bench.add_argument("--solvers", action="store_true",
                        help="instead: physics cost of CG and Newton in a jammed crowd (400 robots, "
@@ -665,6 +671,18 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _bench_controller(overrides: dict[str, str]) -> ControllerParams | None:
+    """The law's parameters that ``bench --set`` asks for (None: the defaults). The bench builds its
+    own scenario, so only the controller section's keys apply."""
+    if not overrides:
+        return None
+    for key in overrides:
+        if not key.startswith("controller."):
+            raise ScenarioError(f"bench --set {clip(key, 60)}: only controller.KEY=VALUE applies (the "
+                                "bench builds its own swarm, start and region)")
+    return parse_scenario("controller: {}", "bench --set", overrides).controller
+
+
 def cmd_bench(args: argparse.Namespace) -> int:
     from swarm_mj.bench import format_bench, run_bench, solver_jam, write_bench
 
@@ -674,9 +692,12 @@ def cmd_bench(args: argparse.Namespace) -> int:
                   f"  {row['contacts']:5.1f} contacts  {row['status']}")
         return EXIT_OK
     _check_outputs(("--out", args.out))
+    overrides = _overrides(args.overrides)
+    controller = _bench_controller(overrides)
     try:
         doc = run_bench(args.robots, args.seconds, args.repeats, warmup=args.warmup,
-                        progress=lambda text: sys.stderr.write(text + "\n"), packed=args.packed)
+                        progress=lambda text: sys.stderr.write(text + "\n"), packed=args.packed,
+                        controller=controller, overrides=overrides)
     except RuntimeError as err:  # a run that stopped before its timed window: nothing to report
         print(f"swarm-mj bench: {err}", file=sys.stderr)
         return EXIT_FAILED

@@ -75,3 +75,36 @@ def test_a_bench_run_that_stops_before_its_window_is_one_line_and_exit_1(monkeyp
     err = capsys.readouterr().err
     assert err.strip() == "swarm-mj bench: bench run with 12 robots: nothing timed (diverged at t=0.5 s: ...)"
     assert not (tmp_path / "b.json").exists()
+
+
+def test_bench_set_replaces_the_law_parameters_and_refuses_other_sections(monkeypatch, capsys, tmp_path):
+    import swarm_mj.bench as bench
+    from swarm_mj.cli import main
+
+    seen = {}
+
+    def fake(sizes, seconds, repeats, warmup, progress, packed, controller, overrides):
+        seen["controller"], seen["overrides"] = controller, overrides
+        return run_bench([6], seconds=0.02, repeats=1, warmup=0.02, controller=controller,
+                         overrides=overrides)
+
+    monkeypatch.setattr(bench, "run_bench", fake)
+    out = tmp_path / "b.json"
+    assert main(["bench", "--robots", "6", "--out", str(out), "--set", "controller.rbf_width=9",
+                 "--set", "controller.rbf_tracking_levels=[-6, 0, 6]"]) == 0
+    assert seen["controller"].rbf_width == 9.0 and seen["controller"].rbf_tracking_levels == (-6.0, 0.0, 6.0)
+    settings = json.loads(out.read_text())["settings"]
+    assert settings["overrides"] == {"controller.rbf_width": "9",
+                                     "controller.rbf_tracking_levels": "[-6, 0, 6]"}
+    assert settings["controller"]["rbf_width"] == 9.0
+    # the law that ran is the one asked for: 3 x 3 x 3 x 3 centres
+    sim = Simulation(scaled_scenario(6, 0.02, controller=seen["controller"]))
+    assert sim.controller.state.weights.shape == (6, 81, 2)
+    capsys.readouterr()
+    for bad, what in (("robots.count=9", "only controller.KEY=VALUE applies"),
+                      ("controller.rbf_widt=9", "unknown key"),
+                      ("controller.rbf_width=-1", "must be a positive finite number")):
+        assert main(["bench", "--robots", "6", "--out", str(tmp_path / "c.json"), "--set", bad]) == 2
+        err = capsys.readouterr().err.strip()
+        assert what in err and len(err.splitlines()) == 1
+    assert not (tmp_path / "c.json").exists()
