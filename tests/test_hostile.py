@@ -22,6 +22,7 @@ from typing import Any
 import numpy as np
 import pytest
 import yaml
+from shipped import SHIPPED
 
 from swarm_mj import config
 from swarm_mj.cli import main
@@ -30,7 +31,6 @@ from swarm_mj.controller import ControllerParams
 from swarm_mj.inputs import LIMITS
 
 ROOT = Path(__file__).resolve().parent.parent
-SHIPPED = sorted((ROOT / "scenarios").glob("*.yaml"))
 CORPUS = ROOT / "tests" / "bad_scenarios"
 SECONDS = 10.0  # each case must be refused within this
 MEMORY_MB = 500.0  # and within this peak memory (measured on the subprocess sample)

@@ -11,7 +11,6 @@ from swarm_mj import load_scenario, parse_scenario
 from swarm_mj.model import build_spec, index_model, model_xml
 
 ROOT = Path(__file__).resolve().parent.parent
-SHIPPED = sorted((ROOT / "scenarios").glob("*.yaml"))
 
 WALLED = """
 robots: {count: 3, radius: 0.25, mass: 2.0, force_limit: 12.0}

@@ -15,7 +15,6 @@ from swarm_mj.cli import main
 from swarm_mj.model import build_spec
 
 ROOT = Path(__file__).resolve().parent.parent
-SHIPPED = sorted((ROOT / "scenarios").glob("*.yaml"))
 
 
 @pytest.mark.parametrize("path", shipped_params())
