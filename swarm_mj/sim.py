@@ -370,6 +370,9 @@ class Simulation:
         samples_every = sc.simulation.samples_every  # control steps per kept sample
         sample_index = 0  # control step of the last kept sample
         clock = wallclock.perf_counter
+        # read-only views of the loop's own per-robot state, made once: the failures change active
+        # and inert in place, which the views show
+        active_view, group_view, inert_view = _frozen(self.active), _frozen(self.group), _frozen(self.inert)
         spent = {"control": 0.0, "metrics": 0.0, "plant": 0.0, "physics": 0.0}  # s, per part of the loop
         started = wallclock.perf_counter()
         cpu_started = wallclock.process_time()
@@ -385,7 +388,7 @@ class Simulation:
                     control_index = k // self.control_every
                     # a sample every samples_every control steps, and at the run's last control step
                     keep = control_index % samples_every == 0 or k + self.control_every > n_steps
-                    p, v = self.positions().copy(), self.velocities().copy()
+                    p, v = self.positions(), self.velocities()  # copies (index arrays), kept as samples
                     # the speeds' norms (components and NaN are guarded every physics step, below),
                     # MuJoCo's warnings and, at the start, the positions; the message only on a fault
                     if k == 0 or not norms_within(v, speed_limit) or self._warned():
@@ -398,9 +401,9 @@ class Simulation:
                     p_refs, v_refs = self.formations.references(t)  # (G, 2) each
                     group_shapes = self.formations.shapes(t)
                     # read-only views: a law cannot change what is recorded or the loop's own state
-                    sensed = api.Sensed(t, _frozen(p), _frozen(v), _frozen(self.active), _frozen(self.group),
-                                        group_shapes, _frozen(p_refs), _frozen(v_refs), self.sensing_range,
-                                        _frozen(self.inert), pillars=self.pillars)
+                    sensed = api.Sensed(t, _frozen(p), _frozen(v), active_view, group_view, group_shapes,
+                                        _frozen(p_refs), _frozen(v_refs), self.sensing_range, inert_view,
+                                        pillars=self.pillars)
                     forces = api.check_forces(self.controller.step(sensed, control_dt), len(p),
                                               self.controller_name)
                     if not self.active.all():  # failed robots are not driven
