@@ -968,7 +968,7 @@ def _step(params: ctl.ControllerParams, state: ctl.ControllerState, obs: ctl.Obs
     pos = np.ascontiguousarray(obs.positions, dtype=np.float64)
     vel = np.ascontiguousarray(obs.velocities, dtype=np.float64)
     n = len(pos)
-    idx = np.flatnonzero(obs.active).astype(np.int64, copy=False)
+    idx = np.asarray(obs.active).nonzero()[0].astype(np.int64, copy=False)  # flatnonzero: 1.6 us, this 0.3
     if obs.group is None:
         assert isinstance(obs.shape, regions.Shape)
         shape_list: tuple[regions.Shape, ...] = (obs.shape,)
