@@ -19,10 +19,10 @@ per CPU second on one core) is context, as are the absolute times. The JSON outp
 machine, the versions, the settings and the contacts per step of the timed window.
 
 That start has no contacts in the timed window (the APF keeps the robots apart), so its floor is
-MuJoCo without contacts. ``packed=True`` (``--packed``) times a swarm pressed together instead,
-about one contact per robot; it holds at 100 robots, but at 1,000 the squeeze knocks robots out
-fast enough for f_i to run away within the warm-up (t = 0.87-0.99 s, seed 0, with circles 1, 1.2
-and 1.5 times the packing's), so the bench stops there with a one-line message.
+MuJoCo without contacts. ``packed=True`` (``--packed``) times a crowd in contact instead: the
+robots start at rest on a hexagonal lattice 1 mm closer than their diameter, in the circle that
+packing fills, and stay pressed together (1.2-1.9 contacts per robot at 1,000 and 10,000 robots
+over the first 2 s), with the paper's f_i left out of the plant (see :func:`scaled_scenario`).
 """
 
 from __future__ import annotations
@@ -41,18 +41,30 @@ from typing import Any
 
 import mujoco
 import numpy as np
+from numpy.typing import NDArray
 
 from swarm_mj.atomic import write_text
-from swarm_mj.config import InitialConfig, RegionConfig, RobotsConfig, Scenario, SimulationConfig
+from swarm_mj.config import (
+    InitialConfig,
+    ModelChoice,
+    PlantConfig,
+    RegionConfig,
+    RobotsConfig,
+    Scenario,
+    SimulationConfig,
+)
 from swarm_mj.controller import ControllerParams
 from swarm_mj.sim import Simulation
+
+FloatArray = NDArray[np.float64]
 
 BASE_ROBOTS = 100
 BASE_AREA = 40.0  # m, side of the paper's start square for 100 robots
 BASE_RADIUS = 10.0  # m, the paper's circle for 100 robots
-PACKED_AREA = 6.0  # m, side of the packed start square for 100 robots (0.6 sqrt(N) m)
-PACKED_SEPARATION = 0.45  # m, the packed start's minimum separation (robot diameter 0.4 m)
-PACKED_SPEED = 0.5  # m/s per axis, the packed start's largest speed
+PACKED_AREA = 6.0  # m, side of the packed scenario's sampled start square for 100 robots (0.6 sqrt(N) m)
+PACKED_SEPARATION = 0.45  # m, that start's minimum separation (robot diameter 0.4 m)
+PACKED_SPEED = 0.5  # m/s per axis, that start's largest speed
+PACKED_SPACING = 0.399  # m, the packed bench's lattice: 1 mm under the robots' diameter, all in contact
 
 
 def scaled_scenario(n: int, seconds: float, packed: bool = False,
@@ -61,23 +73,26 @@ def scaled_scenario(n: int, seconds: float, packed: bool = False,
 
     ``controller`` replaces the default law's parameters (``swarm-mj bench --set controller.KEY=V``).
 
-    With ``packed`` the robots start PACKED_SEPARATION apart at up to PACKED_SPEED in a square of
-    side 0.6 sqrt(N) m and the circle is the one a hexagonal packing at the robots' own diameter
-    fills, area
-    (sqrt(3)/2) (2 r)^2 N (2.1 m for 100 robots): the swarm closes in within the first second and
-    presses together, about one contact per robot from t = 1 s (95-111 contacts per step at 100
-    robots, t in [1, 2] s, seeds 0-2).
+    With ``packed`` the circle is the one a hexagonal packing at the robots' own diameter fills,
+    area (sqrt(3)/2) (2 r)^2 N (2.1 m for 100 robots), and the plant has the disturbance w_i but
+    not the paper's f_i: the bench starts this swarm on a hexagonal lattice in contact
+    (:func:`packed_start`), where the crowd's pushing knocks robots to 7-10 m/s, and there the
+    paper's cubic f_i outgrows the actuators (with it, 1,000 robots ran away at t = 1.16 s). The
+    loop's work is the same: the network still runs and learns what the robots meet. Run as a
+    scenario of its own, the robots start PACKED_SEPARATION apart at up to PACKED_SPEED in a square
+    of side 0.6 sqrt(N) m.
     """
     k = float(np.sqrt(n / BASE_ROBOTS))
     robots = RobotsConfig(count=n)
+    plant = PlantConfig()
     if not packed:
         initial = InitialConfig(size=(BASE_AREA * k, BASE_AREA * k))
         radius = BASE_RADIUS * k
     else:
-        # slow starts (at 4 m/s per axis robots knocked out of the closing crowd run away sooner)
         initial = InitialConfig(size=(PACKED_AREA * k, PACKED_AREA * k), min_separation=PACKED_SEPARATION,
                                 speed_max=PACKED_SPEED)
         radius = float(np.sqrt(np.sqrt(3.0) / 2.0 * (2.0 * robots.radius) ** 2 * n / np.pi))
+        plant = PlantConfig(dynamics=ModelChoice(model="none"))
     return Scenario(
         name=f"bench_{n}{'_packed' if packed else ''}",
         robots=robots,
@@ -85,7 +100,18 @@ def scaled_scenario(n: int, seconds: float, packed: bool = False,
         regions=(RegionConfig(shape="circle", radius=radius),),
         simulation=SimulationConfig(duration=seconds),
         controller=controller or ControllerParams(),
+        plant=plant,
     )
+
+
+def packed_start(n: int, spacing: float = PACKED_SPACING) -> FloatArray:
+    """The n points of a hexagonal lattice of ``spacing`` (m) nearest the origin, (n, 2), m: at
+    PACKED_SPACING every robot touches its neighbours, and they fill the packed scenario's circle."""
+    k = int(np.ceil(np.sqrt(n))) + 2  # rows and columns each side: the disc of n points fits
+    cols, rows = np.meshgrid(np.arange(-k, k + 1), np.arange(-k, k + 1))
+    points = np.stack([spacing * (cols + 0.5 * (rows % 2)), spacing * np.sqrt(3.0) / 2.0 * rows], axis=-1)
+    points = points.reshape(-1, 2)
+    return points[np.argsort(np.hypot(points[:, 0], points[:, 1]), kind="stable")[:n]]
 
 
 class FloorProbe:
@@ -129,9 +155,16 @@ class FloorProbe:
         self.contacts += d.ncon
 
 
-def _measure(scenario: Scenario, warmup: float) -> tuple[dict[str, Any], Any]:
-    """One run of ``scenario`` with the floor probe; CPU seconds per physics step in the timed window."""
+def _measure(scenario: Scenario, warmup: float, packed: bool = False) -> tuple[dict[str, Any], Any]:
+    """One run of ``scenario`` with the floor probe; CPU seconds per physics step in the timed window.
+
+    ``packed``: the robots start at rest on :func:`packed_start`'s lattice about the reference."""
     sim = Simulation(scenario)
+    if packed:
+        centre = np.asarray(scenario.reference.position, dtype=np.float64)
+        sim.data.qpos[sim.index.qpos] = packed_start(scenario.robots.count) + centre
+        sim.data.qvel[:] = 0.0
+        mujoco.mj_forward(sim.model, sim.data)
     probe = FloorProbe(sim.model, warmup)
     sim.step_probe = probe
     result = sim.run()
@@ -185,7 +218,7 @@ def bench_size(n: int, seconds: float, repeats: int, warmup: float, packed: bool
     rows, parts = [], []
     whole = round((warmup + seconds) / scenario.simulation.timestep)  # physics steps of one run
     for _ in range(repeats):
-        row, result = _measure(scenario, warmup)
+        row, result = _measure(scenario, warmup, packed)
         row.update(_record_costs(result, whole))
         rows.append(row)
         parts.append({k: v / whole for k, v in getattr(result, "timings", {}).items()})

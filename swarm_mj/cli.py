@@ -187,9 +187,9 @@ def _parser() -> argparse.ArgumentParser:
                        help="simulated seconds run before the timed window, untimed (default 1.0: "
                             "past start-up and the robots' first second)")
     bench.add_argument("--packed", action="store_true",
-                       help="a swarm pressed together (about one contact per robot) instead of the "
-                            "spread narrow-space start (no contacts); at 1,000 robots it diverges "
-                            "within the warm-up")
+                       help="a crowd in contact (1 to 2 contacts per robot: a hexagonal lattice 1 mm "
+                            "closer than the robots' diameter, at rest, without the paper's f_i) "
+                            "instead of the spread narrow-space start (no contacts)")
     bench.add_argument("--set", action="append", default=[], metavar="controller.KEY=VALUE",
                        dest="overrides",
                        help="replace one of the law's parameters (repeatable; the controller section's "

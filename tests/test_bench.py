@@ -5,7 +5,15 @@ import math
 
 import numpy as np
 
-from swarm_mj.bench import FloorProbe, format_bench, run_bench, scaled_scenario, write_bench
+from swarm_mj.bench import (
+    PACKED_SPACING,
+    FloorProbe,
+    format_bench,
+    packed_start,
+    run_bench,
+    scaled_scenario,
+    write_bench,
+)
 from swarm_mj.sim import Simulation
 
 
@@ -48,17 +56,26 @@ def test_floor_probe_steps_a_copy_and_leaves_the_run_unchanged():
     np.testing.assert_allclose(probe.scratch.qpos, sim.data.qpos, atol=1e-12)
 
 
-def test_the_packed_bench_fits_the_swarm_at_touching_distance_and_times_it_in_contact():
-    # The circle's area is that of a hexagonal packing at the robots' own diameter, so the timed
-    # window (after the swarm has closed in) has contacts, where the spread start has none.
+def test_the_packed_bench_starts_the_swarm_in_contact_inside_its_circle_and_times_it_in_contact():
+    # The lattice is 1 mm closer than the robots' diameter: every neighbour pair overlaps, and its
+    # n points fill the circle of a hexagonal packing at the diameter (the packed scenario's region).
+    for n in (30, 100, 1000):
+        sc = scaled_scenario(n, 1.0, packed=True)
+        points = packed_start(n)
+        assert points.shape == (n, 2)
+        gaps = np.linalg.norm(points[:, None] - points[None], axis=2) + np.eye(n) * 1e9
+        assert np.isclose(gaps.min(), PACKED_SPACING) and PACKED_SPACING < 2.0 * sc.robots.radius
+        assert (np.count_nonzero(gaps < 2.0 * sc.robots.radius) / n) > 4.0  # about 6 neighbours each
+        # the lattice's outer shell is ragged by less than half a spacing
+        assert np.hypot(points[:, 0], points[:, 1]).max() <= sc.regions[0].radius + PACKED_SPACING / 2
+        spacing = 2.0 * sc.robots.radius
+        assert math.isclose(math.pi * sc.regions[0].radius ** 2, math.sqrt(3.0) / 2.0 * spacing**2 * n)
+        assert sc.plant.dynamics.model == "none" and sc.plant.disturbance.model == "paper"
     n = 30
-    sc = scaled_scenario(n, 1.0, packed=True)
-    spacing = 2.0 * sc.robots.radius
-    assert math.isclose(math.pi * sc.regions[0].radius ** 2, math.sqrt(3.0) / 2.0 * spacing**2 * n)
-    packed = run_bench([n], seconds=0.1, repeats=1, warmup=1.0, packed=True)["sizes"][0]
-    spread = run_bench([n], seconds=0.1, repeats=1, warmup=1.0)["sizes"][0]
+    packed = run_bench([n], seconds=0.1, repeats=1, warmup=0.5, packed=True)["sizes"][0]
+    spread = run_bench([n], seconds=0.1, repeats=1, warmup=0.5)["sizes"][0]
     assert packed["packed"] and not spread["packed"]
-    assert packed["contacts_per_step"] >= n / 3  # 19 measured at 30 robots
+    assert packed["contacts_per_step"] >= n / 2
     assert spread["contacts_per_step"] == 0.0
     assert packed["status"] == ["completed"]
 
