@@ -44,7 +44,8 @@ evenly. When robots fail, the survivors' rho_i drops and their d_i grows by sqrt
 How the APF enters is a choice too (``apf_mode``). ``"force"`` adds u_i^c = -k_q grad Psi_i to
 u_i (eq. 12, 20). Pushing a robot relative to its neighbours then raises e_iv, and both k_v e_is
 and the network resist it: with the paper's leakage the weights settle where Phi_i^T phi is about
-(||phi||^2 (d_i + beta) / k_F) e_is, about 20 (d_i + beta) 1/s for the default centres, so a
+(||phi||^2 (d_i + beta) / k_F) e_is, about 5 (d_i + beta) 1/s for the default centres (20 with
+the earlier 441; ||phi(0)||^2 = 2.61 against 10.14), so a
 crowd moves through itself like a very viscous fluid (holes left by failed robots closed at
 centimetres per second). ``"velocity"`` turns the push into a bounded velocity offset v_ic, a
 gradient flow on the APF potential, and measures eq. (13)-(14) about each robot's own formation
@@ -198,7 +199,10 @@ class ControllerParams:
     objective_scale: regions.ObjectiveScale = "paper"
     min_distance: float = 0.05
     rbf_neighbor_levels: tuple[float, ...] = (-6.0, 0.0, 6.0)
-    rbf_tracking_levels: tuple[float, ...] = (-9.0, -6.0, -3.0, 0.0, 3.0, 6.0, 9.0)
+    # 3 x 3 x 3 x 3 = 81 centres (issue #13's study, README "Fewer RBF centres"): the outcomes of
+    # the earlier (-9, -6, ..., 9) (441 centres, still one --set away) on seeds 0-49, the control
+    # step 1.7-2.2x faster, the settled feedback gain a quarter
+    rbf_tracking_levels: tuple[float, ...] = (-6.0, 0.0, 6.0)
     rbf_width: float = 6.0
     network: bool = True
 
@@ -533,7 +537,7 @@ def adaptive_ranges(
     return np.clip(target, params.range_min, h)
 
 
-ADAPTIVE_LAW_BLOCK = 64  # robots per block: 64 x 441 x 2 weights (450 kB) stay in cache
+ADAPTIVE_LAW_BLOCK = 64  # robots per block: 64 x 81 x 2 weights (83 kB; 450 kB at 441 centres) stay in cache
 
 
 def adaptive_law_step(
@@ -588,7 +592,7 @@ def rbf_features_grid(params: ControllerParams, mu: FloatArray) -> FloatArray:
     """The same basis as :func:`rbf_features` for the grid of :func:`rbf_centres`, computed by axis.
 
     With centres on a Cartesian grid, exp(-||mu - c||^2 / eta^2) is the product over the four axes
-    of exp(-(mu_d - c_d)^2 / eta^2): 3 + 3 + 7 + 7 exponentials per robot instead of 441, in the
+    of exp(-(mu_d - c_d)^2 / eta^2): 3 + 3 + 3 + 3 exponentials per robot instead of 81, in the
     centre order of :func:`rbf_centres` (itertools.product order), (N, n).
     """
     nb = np.asarray(params.rbf_neighbor_levels, dtype=np.float64)

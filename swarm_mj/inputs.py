@@ -88,7 +88,7 @@ LIMITS: dict[str, Limit] = {
     "steps": Limit("SWARM_MJ_MAX_STEPS", 10_000_000, "physics steps",
                    "about half an hour at 100 robots on one core; the run keeps every control sample"),
     "rbf_centres": Limit("SWARM_MJ_MAX_RBF_CENTRES", 10_000, "RBF centres",
-                         "weights and features are (robots x centres) arrays; the default is 441"),
+                         "weights and features are (robots x centres) arrays; the default is 81"),
     "memory_mb": Limit("SWARM_MJ_MAX_MEMORY_MB", 4_096, "MB",
                        "the estimated peak memory of a run (samples, network, model, neighbours)"),
     "runs": Limit("SWARM_MJ_MAX_RUNS", 100_000, "runs",

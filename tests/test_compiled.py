@@ -79,13 +79,19 @@ def captured():
         "merging": _capture("merging", {}, 1.5, 30),
         "robot_loss": _capture("robot_loss", {"events.0.fail.time": "0.5",
                                               "events.0.fail.mode": "inert"}, 1.5, 30),
+        # the earlier default grid, 3 x 3 x 7 x 7 = 441 centres: neighbour and tracking axes of
+        # different lengths, which the default's 3 x 3 x 3 x 3 cannot tell apart
+        "narrow_space_441": _capture("narrow_space", {"controller.rbf_tracking_levels": "[-9,-6,-3,0,3,6,9]"},
+                                     1.5, 30),
     }
 
 
-@pytest.mark.parametrize("name", ["narrow_space", "merging", "robot_loss"])
+@pytest.mark.parametrize("name", ["narrow_space", "merging", "robot_loss", "narrow_space_441"])
 def test_compiled_step_matches_the_reference_on_captured_inputs(captured, name):
     steps = captured[name]
     assert len(steps) >= 4
+    if name == "narrow_space_441":
+        assert all(state.weights.shape == (100, 441, 2) for _, state, _, _ in steps)
     for params, state, obs, dt in steps:
         out = _assert_same_step(params, state, obs, dt)
         assert len(out.pairs[0]) > 0  # the robots do sense one another

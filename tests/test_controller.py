@@ -614,7 +614,8 @@ def test_velocity_apf_with_the_shape_term_as_a_force():
 
 def test_rbf_basis_is_one_at_its_centres():
     centres = ctl.rbf_centres(PARAMS)
-    assert centres.dtype == np.float64 and centres.shape == (3 * 3 * 7 * 7, 4)
+    nb, tr = len(PARAMS.rbf_neighbor_levels), len(PARAMS.rbf_tracking_levels)
+    assert centres.dtype == np.float64 and centres.shape == (nb * nb * tr * tr, 4)
     phi = ctl.rbf_features(centres, PARAMS.rbf_width, centres[:5] + 0.01)
     np.testing.assert_allclose(phi[np.arange(5), np.arange(5)], np.exp(-4 * 0.01**2 / PARAMS.rbf_width**2),
                                rtol=1e-12)
