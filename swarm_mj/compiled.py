@@ -632,6 +632,18 @@ def _disc_shortcut(sh: FloatArray, g: int, x: float, y: float, refs: FloatArray,
 
 
 @njit(**_JIT)
+def _disc_point(cx: float, cy: float, hdisc: FloatArray, k: int, rot: bool, cs: float, sn: float,
+                ia: float, ib: float) -> tuple[float, float, float]:
+    """Disc point k about the region-relative centre (cx, cy), in the region's axes, and its squared
+    outer level (ia, ib: 1 / the outer radii)."""
+    px, py = cx + hdisc[0, k], cy + hdisc[1, k]
+    if rot:
+        px, py = cs * px + sn * py, -sn * px + cs * py
+    u, w = px * ia, py * ib
+    return px, py, u * u + w * w
+
+
+@njit(**_JIT)
 def _disc_points(sh: FloatArray, g: int, x: float, y: float, refs: FloatArray, hdisc: FloatArray,
                  tol: float) -> int:
     """How many of the sensing disc's points p + h disc_k - p_r (``hdisc`` (2, K)) lie in the grown
@@ -652,11 +664,7 @@ def _disc_points(sh: FloatArray, g: int, x: float, y: float, refs: FloatArray, h
     count = 0
     unsure = 0
     for k in range(k_pts):
-        px, py = cx + hdisc[0, k], cy + hdisc[1, k]
-        if rot:
-            px, py = cs * px + sn * py, -sn * px + cs * py
-        u, w = px * ia, py * ib
-        r2 = u * u + w * w
+        px, py, r2 = _disc_point(cx, cy, hdisc, k, rot, cs, sn, ia, ib)
         sure_in = r2 < out_lo
         edge = (r2 >= out_lo) & (r2 <= out_hi)
         if hole:
@@ -670,11 +678,7 @@ def _disc_points(sh: FloatArray, g: int, x: float, y: float, refs: FloatArray, h
         return count
     count = 0
     for k in range(k_pts):
-        px, py = cx + hdisc[0, k], cy + hdisc[1, k]
-        if rot:
-            px, py = cs * px + sn * py, -sn * px + cs * py
-        u, w = px * ia, py * ib
-        r2 = u * u + w * w
+        px, py, r2 = _disc_point(cx, cy, hdisc, k, rot, cs, sn, ia, ib)
         if r2 > out_hi:
             continue
         sure = r2 < out_lo
