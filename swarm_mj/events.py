@@ -80,11 +80,10 @@ class Formations:
         self.groups = scenario.group_list()
         self.names = tuple(g.name for g in self.groups)
         self._schedules = [g.schedule() for g in self.groups]
-        # each group's p_r(0), v_r(0) and a_r as arrays, once (read every control step)
-        self._motion = [tuple(np.asarray(x, dtype=np.float64) for x in
+        # each group's p_r(0), v_r(0) and a_r as (x, y) floats, once (read every control step)
+        self._motion = [tuple((float(x[0]), float(x[1])) for x in
                               (g.reference.position, g.reference.velocity, g.reference.acceleration))
                         for g in self.groups]
-        self._motion_xy = [tuple((float(x[0]), float(x[1])) for x in motion) for motion in self._motion]
         self._merges = [
             _Merge(ev.merge, tuple(self.names.index(n) for n in ev.merge.groups))
             for ev in scenario.events if ev.merge is not None
@@ -92,8 +91,13 @@ class Formations:
 
     def own_reference(self, g: int, t: float) -> tuple[FloatArray, FloatArray]:
         """Group g's own p_r(t), v_r(t) of eq. (4), (2,) each."""
-        p0, v0, a = self._motion[g]
-        return p0 + v0 * t + 0.5 * a * t * t, v0 + a * t
+        p, v = self._own_xy(g, t)
+        return np.array(p), np.array(v)
+
+    def _own_xy(self, g: int, t: float) -> tuple[tuple[float, float], tuple[float, float]]:
+        """Eq. (4) per component in Python floats (a quarter of the time of 2-vector numpy)."""
+        (px, py), (vx, vy), (ax, ay) = self._motion[g]
+        return (px + vx * t + 0.5 * ax * t * t, py + vy * t + 0.5 * ay * t * t), (vx + ax * t, vy + ay * t)
 
     @property
     def merge_start(self) -> float | None:
@@ -174,14 +178,9 @@ class Formations:
 
     def references(self, t: float) -> tuple[FloatArray, FloatArray]:
         """All groups' reference points and velocities, (G, 2) each."""
-        if all(m.start is None for m in self._merges):
-            # no group merging: eq. (4) per component in Python floats, the same operations in the
-            # same order as own_reference's (so bit-identical), in a quarter of its time (1.2 us)
-            ps, vs = [], []
-            for (px, py), (vx, vy), (ax, ay) in self._motion_xy:
-                ps.append((px + vx * t + 0.5 * ax * t * t, py + vy * t + 0.5 * ay * t * t))
-                vs.append((vx + ax * t, vy + ay * t))
-            return np.array(ps), np.array(vs)
+        if all(m.start is None for m in self._merges):  # no group merging: each its own eq. (4)
+            pv = [self._own_xy(g, t) for g in range(len(self.groups))]
+            return np.array([p for p, _ in pv]), np.array([v for _, v in pv])
         pv = [self.reference(g, t) for g in range(len(self.groups))]
         return np.array([p for p, _ in pv]), np.array([v for _, v in pv])
 
