@@ -242,7 +242,7 @@ class PaperController:
                                   group=sensed.group, obstacle=inert, pillars=sensed.pillars)
         out, self.state = self.step_fn(self.params, self.state, obs, dt, in_place=True)
         self._out = out
-        return out.u if self.mass == 1.0 else self.mass * out.u  # N; the same numbers, no copy at 1 kg
+        return self.mass * out.u
 
     def internals(self) -> ctl.ControlOutput | None:
         """The last step's e_is, f_hat, pairs, ranges and weight norms (for the metrics)."""
