@@ -9,6 +9,7 @@ from shipped import shipped_params
 
 from swarm_mj import load_scenario, parse_scenario
 from swarm_mj.model import build_spec, index_model, model_xml
+from swarm_mj.neighbors import neighbor_pairs
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -81,10 +82,10 @@ def test_shipped_models_open_at_their_start(path):
     np.testing.assert_allclose(data.qpos, model.key("start").qpos, atol=1e-5)  # 6 digits in the XML
     p = data.qpos[idx.qpos]  # (N, 2)
     touching = 2 * model.geom_size[idx.robot_geom, 0].max()
-    # the closest pair, brute force in blocks of rows (10,000 robots: no 800 MB matrix)
-    closest = min(np.linalg.norm(p[k:k + 500, None] - p[None], axis=2)[
-        np.arange(min(500, n - k))[:, None] < np.arange(n)[None, :] - k].min() for k in range(0, n - 1, 500))
-    assert closest >= touching
+    # every pair within touching distance (the project's grid search, held to the dense one in
+    # test_neighbors: no N x N matrix at 10,000 robots) is at least that far apart
+    i, j = neighbor_pairs(p, touching)
+    assert np.all(np.linalg.norm(p[i] - p[j], axis=1) >= touching)
     assert model.nlight >= 1 and model.ncam >= 1
     assert (model.vis.global_.offwidth, model.vis.global_.offheight) == (1280, 720)
 
