@@ -56,13 +56,14 @@ import numpy as np
 from numpy.typing import NDArray
 
 from swarm_mj import regions
-from swarm_mj.metric_kernels import disc_shares, kth_nearest, nearest_distance
+from swarm_mj.metric_kernels import disc_shares, kth_nearest, nearest_distance, nearest_site
 
 FloatArray = NDArray[np.float64]
 
 RIM = 0.9  # normalised radius beyond which a robot counts as on the rim (share 0.19 when even)
 GRID_PER_SPACING = 5  # grid points per hexagonal spacing for the empty circle and the empty area
 DENSITY_K = 6  # neighbours of the k-nearest-neighbour density (a hexagonal lattice's first shell)
+CELL_GRID_PER_SPACING = 10  # grid points per spacing for the Voronoi cells' areas (about 87 a cell)
 
 
 def spacing(shape: regions.Region, count: int) -> float:
@@ -162,6 +163,57 @@ def empty_area(shape: regions.Region, rel: FloatArray) -> float:
     if len(rel) == 0:
         return 1.0
     return float(np.mean(nearest_distance(pts, rel, cell=10.0 * step) > a))
+
+
+@functools.lru_cache(maxsize=4)
+def _cell_grid(shape: regions.Region, count: int) -> tuple[FloatArray, float]:
+    """Grid points in the region at pitch spacing / CELL_GRID_PER_SPACING and the area each stands
+    for (the region's area over their number, so that the cells' areas add up to the region's),
+    m^2; read-only."""
+    pts = regions.grid_points(shape, spacing(shape, count) / CELL_GRID_PER_SPACING)
+    pts.flags.writeable = False
+    return pts, shape.area / max(len(pts), 1)
+
+
+def cell_density(shape: regions.Region, rel: FloatArray) -> FloatArray:
+    """Local density of each robot, 1 / the area of its Voronoi cell within the region (the part of
+    the region nearer to it than to any other robot of ``rel``), robots per m^2, (N,).
+
+    The areas are counted on a grid of about 87 points per cell at the even spacing
+    (:func:`_cell_grid`), a 1-2% step. Unlike the k-nearest density it does not read the local
+    order: a hexagonal lattice reads its nominal density in its interior and in its outer row alike
+    (the outer row's cells reach the rim), so a group that ends as a cap of a formation compares
+    with the rest by its density, not by its share of rim. A crowd packed into part of the region
+    reads denser than N / A in its interior, its outer row sparser (its cells reach to the empty
+    rim), so the median reads the packing. A robot that owns no grid point (squeezed between
+    others, or outside the region) reads the density of half a grid point's area.
+    """
+    n = len(rel)
+    if n == 0:
+        return np.zeros(0)
+    pts, cell_area = _cell_grid(shape, n)
+    owner = nearest_site(pts, rel, cell=2.0 * spacing(shape, n))
+    counts = np.bincount(owner[owner >= 0], minlength=n)
+    return 1.0 / (np.maximum(counts, 0.5) * cell_area)
+
+
+def cell_density_reference(shape: regions.Region, rel: FloatArray) -> FloatArray:
+    """:func:`cell_density` by a dense nearest search over the same grid, in blocks (the tests')."""
+    pts, cell_area = _cell_grid(shape, len(rel))
+    owner = np.empty(len(pts), dtype=np.int64)
+    for s in range(0, len(pts), 4096):
+        d = pts[s:s + 4096, None, :] - rel[None, :, :]
+        owner[s:s + 4096] = np.argmin(d[..., 0] ** 2 + d[..., 1] ** 2, axis=1)
+    return 1.0 / (np.maximum(np.bincount(owner, minlength=len(rel)), 0.5) * cell_area)
+
+
+def cell_density_ratio(rho: FloatArray, members: NDArray[np.bool_]) -> float:
+    """Median of the cell densities ``rho`` (:func:`cell_density`, of one formation) over the
+    robots in ``members``, over that of the others; NaN when either side is empty. Two groups
+    spread evenly through one region read 1; a group packed at twice the other's density reads 2."""
+    if not members.any() or members.all():
+        return float("nan")
+    return float(np.median(rho[members]) / np.median(rho[~members]))
 
 
 def _unit_disc(k: int = 256) -> FloatArray:

@@ -47,8 +47,8 @@ METRICS: dict[str, str] = {
     "spacing sqrt(2A/(sqrt(3)N)) (1.15 for a lattice); the largest over formations",
     "empty_area": "share of a region's area farther than one spacing from every robot (0 for a lattice); "
     "the largest over formations",
-    "local_density": "median over live robots of k/(pi r_k^2), k = 6 nearest in their own formation, "
-    "robots/m^2",
+    "local_density": "median over live robots of 1 / the area of their Voronoi cell in their own "
+    "formation's region, robots/m^2",
     "density_ratio": "in a formation of several groups, median local density of a later group's robots "
     "over the first group's (1 when they spread alike)",
     "merge_density_change": "local_density over its value just before the first merge, minus 1 (NaN before)",

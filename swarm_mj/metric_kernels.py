@@ -239,8 +239,9 @@ def per_sample(p: FloatArray, v: FloatArray, active: NDArray[np.bool_], group: I
 
 @njit(**_JIT)
 def _cell_nearest(x: float, y: float, sites: FloatArray, cs: IntArray, order: IntArray, cc: int,
-                  best: float) -> float:
-    """The smaller of ``best`` and the squared distance from (x, y) to the sites of cell cc."""
+                  best: float, who: int) -> tuple[float, int]:
+    """The smaller of ``best`` and the squared distance from (x, y) to the sites of cell cc, with
+    the site it belongs to (``who`` when ``best`` stays)."""
     for m in range(cs[cc], cs[cc + 1]):
         b = order[m]
         dx = x - sites[b, 0]
@@ -248,14 +249,16 @@ def _cell_nearest(x: float, y: float, sites: FloatArray, cs: IntArray, order: In
         d2 = dx * dx + dy * dy
         if d2 < best:
             best = d2
-    return best
+            who = b
+    return best, who
 
 
 @njit(**_JIT)
 def _nearest_within(points: FloatArray, sites: FloatArray, cell: float, cap: FloatArray, cs: IntArray,
                     cursor: IntArray, order: IntArray, geom: FloatArray,
-                    out: FloatArray) -> None:  # pragma: no cover - compiled
-    """out[q] = min(cap[q], distance from points[q] to its nearest site), m, exactly.
+                    out: FloatArray, owner: IntArray) -> None:  # pragma: no cover - compiled
+    """out[q] = min(cap[q], distance from points[q] to its nearest site), m, exactly, and owner[q]
+    that site's index (-1 where none lies within the cap).
 
     The sites are counting-sorted into cells at least ``cell`` wide; each point visits the rings
     of cells around its own, outward, until every unvisited site is farther than both the nearest
@@ -268,9 +271,11 @@ def _nearest_within(points: FloatArray, sites: FloatArray, cell: float, cap: Flo
         x, y = points[q, 0], points[q, 1]
         limit = cap[q]
         best = np.inf  # squared, m^2
+        who = -1
         fx, fy = np.floor((x - x0) / c), np.floor((y - y0) / c)
         if ns == 0 or not (np.isfinite(fx) and np.isfinite(fy)):
             out[q] = min(np.inf, limit)
+            owner[q] = -1
             continue
         cx = int(min(max(fx, -1e15), 1e15))
         cy = int(min(max(fy, -1e15), 1e15))
@@ -280,12 +285,12 @@ def _nearest_within(points: FloatArray, sites: FloatArray, cell: float, cap: Flo
             for i in range(max(lo_x, 0), min(hi_x, nx - 1) + 1):
                 if i == lo_x or i == hi_x:  # a whole column of the ring
                     for j in range(max(lo_y, 0), min(hi_y, ny - 1) + 1):
-                        best = _cell_nearest(x, y, sites, cs, order, i * ny + j, best)
+                        best, who = _cell_nearest(x, y, sites, cs, order, i * ny + j, best, who)
                 else:  # its top and bottom cells
                     if 0 <= lo_y < ny:
-                        best = _cell_nearest(x, y, sites, cs, order, i * ny + lo_y, best)
+                        best, who = _cell_nearest(x, y, sites, cs, order, i * ny + lo_y, best, who)
                     if 0 <= hi_y < ny:
-                        best = _cell_nearest(x, y, sites, cs, order, i * ny + hi_y, best)
+                        best, who = _cell_nearest(x, y, sites, cs, order, i * ny + hi_y, best, who)
             reach = k * c * (1.0 - 1e-9)  # every site not yet visited is at least this far, m
             if best <= reach * reach or reach >= limit:
                 break
@@ -293,6 +298,23 @@ def _nearest_within(points: FloatArray, sites: FloatArray, cell: float, cap: Flo
                 break  # the whole grid seen
             k += 1
         out[q] = min(np.sqrt(best), limit)
+        owner[q] = who if np.sqrt(best) <= limit else -1
+
+
+def _nearest(points: FloatArray, sites: FloatArray, cell: float,
+             cap: FloatArray | None) -> tuple[FloatArray, IntArray]:
+    """Distances (K,) and indices (K,) of each point's nearest site, through _nearest_within."""
+    points = np.ascontiguousarray(points, dtype=np.float64)
+    sites = np.ascontiguousarray(sites, dtype=np.float64)
+    ns = len(sites)
+    cells = 4 * ns + 64
+    out = np.empty(len(points))
+    owner = np.empty(len(points), dtype=np.int64)
+    limit = np.full(len(points), np.inf) if cap is None else np.ascontiguousarray(cap, dtype=np.float64)
+    _nearest_within(points, sites, float(cell), limit, np.zeros(cells + 1, dtype=np.int64),
+                    np.zeros(cells, dtype=np.int64), np.zeros(max(ns, 1), dtype=np.int64), np.zeros(5), out,
+                    owner)
+    return out, owner
 
 
 def nearest_distance(points: FloatArray, sites: FloatArray, cell: float,
@@ -300,15 +322,13 @@ def nearest_distance(points: FloatArray, sites: FloatArray, cell: float,
     """Distance from each point (K, 2) to its nearest site (N, 2), m, (K,), exactly; inf with no
     site. With ``cap`` (K,), min(cap, distance): the search stops at the cap. The compiled
     counterpart of :func:`swarm_mj.neighbors.nearest_distance` (its reference), same cell width."""
-    points = np.ascontiguousarray(points, dtype=np.float64)
-    sites = np.ascontiguousarray(sites, dtype=np.float64)
-    ns = len(sites)
-    cells = 4 * ns + 64
-    out = np.empty(len(points))
-    limit = np.full(len(points), np.inf) if cap is None else np.ascontiguousarray(cap, dtype=np.float64)
-    _nearest_within(points, sites, float(cell), limit, np.zeros(cells + 1, dtype=np.int64),
-                    np.zeros(cells, dtype=np.int64), np.zeros(max(ns, 1), dtype=np.int64), np.zeros(5), out)
-    return out
+    return _nearest(points, sites, cell, cap)[0]
+
+
+def nearest_site(points: FloatArray, sites: FloatArray, cell: float) -> IntArray:
+    """Index of each point's (K, 2) nearest site (N, 2), (K,); -1 with no site. Of sites at the
+    same distance, whichever the cell search meets first."""
+    return _nearest(points, sites, cell, None)[1]
 
 
 @njit(**_JIT)

@@ -88,9 +88,10 @@ def coverage(formations: list[Formation], p: FloatArray) -> dict[str, float]:
     """Coverage metrics of the formations (live positions ``p``, (N_l, 2)), worst formation first.
 
     ``mean_sq_radius`` is the formation's value farthest from 0.5, the others the largest over
-    formations; ``local_density`` is the median over all of them of each robot's k-nearest density
-    among its own formation; ``density_ratio`` is, in a formation of several groups, the median
-    density of a later group's robots over that of the first group's (the farthest from 1).
+    formations; ``local_density`` is the median over all of them of each robot's Voronoi-cell
+    density in its own formation's region (:func:`swarm_mj.coverage.cell_density`);
+    ``density_ratio`` is, in a formation of several groups, the median density of a later group's
+    robots over that of the first group's (the farthest from 1).
     """
     rho2, rim, lec, empty, ratios = [], [], [], [], []
     densities = []
@@ -100,13 +101,13 @@ def coverage(formations: list[Formation], p: FloatArray) -> dict[str, float]:
         rim.append(cv.rim_share(f.shape, rel))
         lec.append(cv.largest_empty_circle(f.shape, rel))
         empty.append(cv.empty_area(f.shape, rel))
-        if len(rel) > cv.DENSITY_K:
-            densities.append(cv.knn_density(rel, shape=f.shape))
+        rho = cv.cell_density(f.shape, rel)  # Voronoi cells among the whole formation
+        densities.append(rho)
         first = f.groups.min() if len(f.groups) else 0
         for g in np.unique(f.groups):
             if g != first:
                 pair = (f.groups == g) | (f.groups == first)
-                ratios.append(cv.density_ratio(rel[pair], f.groups[pair] == g, shape=f.shape))
+                ratios.append(cv.cell_density_ratio(rho[pair], f.groups[pair] == g))
     nan = float("nan")
     finite_max = (lambda xs: float(np.nanmax(xs)) if np.any(np.isfinite(xs)) else nan)
     return {
@@ -114,7 +115,7 @@ def coverage(formations: list[Formation], p: FloatArray) -> dict[str, float]:
         "rim_share": finite_max(rim) if rim else nan,
         "empty_circle": finite_max(lec) if lec else nan,
         "empty_area": finite_max(empty) if empty else nan,
-        "local_density": float(np.median(np.concatenate(densities))) if densities else nan,
+        "local_density": float(np.median(np.concatenate(densities))) if any(map(len, densities)) else nan,
         "density_ratio": _farthest_from(ratios, 1.0),
     }
 

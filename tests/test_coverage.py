@@ -585,3 +585,83 @@ def test_compound_uniform_random_fills_read_like_the_disc_s(name):
         lec.append(cv.largest_empty_circle(region, p))
     assert 0.42 <= np.mean(rho2) <= 0.58
     assert np.mean(lec) > 1.8
+
+
+# --- the Voronoi-cell density (the metrics' local_density, density_ratio, merge_density_change) ---
+
+
+CRESCENT = regions.Compound("difference", (regions.Disc(9.0), regions.Disc(6.0, (5.0, 0.0))), 1.0)
+
+
+@pytest.mark.parametrize("shape", [CIRCLE, regions.Shape(9.0, 4.0, 2.0, 1.5, angle=0.3), CRESCENT],
+                         ids=["circle", "rotated_annulus", "crescent"])
+def test_cell_density_is_the_dense_nearest_search(shape):
+    """The compiled cell search gives each grid point to the robot a dense argmin gives it to
+    (random positions: no ties), some robots outside the region included."""
+    rng = np.random.default_rng(3)
+    rel = rng.uniform(-9.5, 9.5, size=(80, 2))
+    got = cv.cell_density(shape, rel)
+    np.testing.assert_array_equal(got, cv.cell_density_reference(shape, rel))
+    inside = regions.inside(shape, rel, 0.0)
+    # the cells of the robots inside, plus the far ones' floors, add up to the region's area
+    areas = 1.0 / got
+    pts, cell_area = cv._cell_grid(shape, len(rel))
+    owned = areas > 0.5 * cell_area * (1 + 1e-9)
+    assert np.sum(areas[owned]) == pytest.approx(shape.area, rel=1e-9)
+    assert np.all(owned[inside] | (areas[inside] == pytest.approx(0.5 * cell_area)))
+
+
+def test_cell_density_of_even_fills_reads_nominal_and_a_cap_like_the_rest():
+    """A hexagonal lattice and a sunflower fill of the merged circle read about N / A, and B as
+    the bottom 20 (a cap, where merging's B ends) reads like the rest: 1.0 where the k = 6 density
+    reads the lattice's cap 0.58 (the test above)."""
+    radius = 5.0 * np.sqrt(5.0)
+    shape = regions.circle(radius)
+    for p in (lattice_fill(lambda q: np.hypot(q[:, 0], q[:, 1]) <= radius, 100), sunflower(100, radius)):
+        rho = cv.cell_density(shape, p)
+        assert np.median(rho) / (len(p) / shape.area) == pytest.approx(1.0, abs=0.06)
+        is_b = np.zeros(len(p), bool)
+        is_b[np.argsort(p[:, 1])[:20]] = True
+        assert cv.cell_density_ratio(rho, is_b) == pytest.approx(1.0, abs=0.08)
+
+
+def test_cell_density_ratio_sees_a_compressed_group():
+    """B (20 robots) packed at twice the density in a corner of A's even fill reads about 2 over
+    A, beyond merging's 1.2 bound; the same 20 as a random pick of the even fill read 1."""
+    even = lattice_fill(in_circle, N)
+    rng = np.random.default_rng(0)
+    members = np.zeros(len(even), bool)
+    members[rng.choice(len(even), 20, replace=False)] = True
+    assert cv.cell_density_ratio(cv.cell_density(CIRCLE, even), members) == pytest.approx(1.0, abs=0.1)
+    a = cv.spacing(CIRCLE, N)
+    b = hex_lattice(a / np.sqrt(2.0), 6.0)
+    b = b[np.hypot(b[:, 0], b[:, 1]) <= 2.3 * a] + np.array([4.0, 0.0])
+    a_part = even[np.hypot(even[:, 0] - 4.0, even[:, 1]) > 2.3 * a + 0.5 * a]
+    p = np.concatenate([a_part, b])
+    is_b = np.r_[np.zeros(len(a_part), bool), np.ones(len(b), bool)]
+    assert cv.cell_density_ratio(cv.cell_density(CIRCLE, p), is_b) > 1.5
+
+
+def test_cell_density_sees_a_swarm_packed_into_part_of_its_region():
+    """100 robots evenly filling only the inner 0.8 R (0.64 of the area) read a median density
+    1.5x N / A: merged over an even before, +0.5, beyond merging's 0.15; a uniform random fill
+    of the whole circle reads within 0.15 of N / A (its cells vary, its median does not move)."""
+    nominal = N / CIRCLE.area
+    packed = lattice_fill(lambda q: np.hypot(q[:, 0], q[:, 1]) <= 0.8 * R, N)
+    assert np.median(cv.cell_density(CIRCLE, packed)) / nominal > 1.4
+    rng = np.random.default_rng(1)
+    r, t = R * np.sqrt(rng.uniform(size=N)), rng.uniform(0, 2 * np.pi, N)
+    random_fill = np.stack([r * np.cos(t), r * np.sin(t)], axis=1)
+    assert np.median(cv.cell_density(CIRCLE, random_fill)) / nominal == pytest.approx(1.0, abs=0.2)
+
+
+def test_cell_density_edges():
+    assert cv.cell_density(CIRCLE, np.zeros((0, 2))).shape == (0,)
+    one = cv.cell_density(CIRCLE, np.zeros((1, 2)))
+    assert one[0] == pytest.approx(1.0 / CIRCLE.area, rel=1e-9)  # one robot owns the region
+    # two robots at one point: the cell search gives every point to one, the other reads the floor
+    same = cv.cell_density(CIRCLE, np.zeros((2, 2)))
+    pts, cell_area = cv._cell_grid(CIRCLE, 2)
+    assert sorted(same) == pytest.approx([1.0 / CIRCLE.area, 1.0 / (0.5 * cell_area)])
+    assert np.isnan(cv.cell_density_ratio(one, np.ones(1, bool)))
+    assert np.isnan(cv.cell_density_ratio(same, np.zeros(2, bool)))

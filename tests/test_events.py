@@ -247,7 +247,7 @@ def test_expected_spacing():
     assert math.isclose(regions.expected_spacing(math.sqrt(3) / 2 * 4.0 * 10, 10), 2.0)
 
 
-DENSITY_CHECKS = ("density_ratio", "merge_density_change")  # merging's k = 6 density checks
+DENSITY_CHECKS = ("density_ratio", "merge_density_change")  # merging's Voronoi-cell density checks
 
 
 @pytest.fixture(scope="module", params=["contact", "ideal"])
@@ -257,19 +257,17 @@ def merging_run(request):
 
 @pytest.mark.slow
 def test_merging_reproduces_paper_figure_3(merging_run):
-    # every check but the density ones: filled circles before and after, the meeting time, no contact
+    # seed 0: filled circles before and after, B as dense as A, the density kept across the
+    # merge, the meeting time, no contact
     assert merging_run.status == "completed", merging_run.message
-    failed = [c.expectation.text for c in merging_run.checks if c.verdict == "FAIL"]
-    assert [t for t in failed if not t.startswith(DENSITY_CHECKS)] == []
+    assert [c.expectation.text for c in merging_run.checks if c.verdict == "FAIL"] == []
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="known: B, a cap of the merged circle with half its robots in the "
-                   "outer row, reads 0.71-0.97 of A's k = 6 density at equal Voronoi density, and the "
-                   "merged swarm up to +0.29 over the groups' (README, Merging: the check stays, failing)")
 def test_merging_keeps_the_density_across_the_merge(merging_run):
-    # Over seeds 0-2, not one seed: the reading is chaotic, and a single seed passed on some
-    # commits (ulp-level changes of the plant's arithmetic move it) while the sweep still failed.
+    # Over seeds 0-2, not one seed. With the k = 6 density these checks failed on most seeds
+    # (it read the outer rows' share, not the density: README, Merging); the Voronoi cells read
+    # B over A 0.98-1.13 and the change -0.01 to +0.02 over seeds 0-19, far inside the bounds.
     dynamics = merging_run.scenario.simulation.dynamics
     runs = [merging_run] + [run_scenario(load_scenario(ROOT / "scenarios" / "merging.yaml"),
                                          dynamics=dynamics, seed=seed) for seed in (1, 2)]
