@@ -243,6 +243,9 @@ def test_nearest_distance_is_the_exact_nearest_site(k, n, cell):
     # numpy's search agrees to the rounding of its expanded |p|^2 - 2 p.s + |s|^2
     np.testing.assert_allclose(nearest_distance(points, sites, cell), exact, rtol=1e-9)
     assert np.all(np.isinf(mk.nearest_distance(points, sites[:0], cell)))
+    # the nearest site's index: the dense argmin (random sites: no ties)
+    np.testing.assert_array_equal(mk.nearest_site(points, sites, cell), np.argmin(dx * dx + dy * dy, axis=1))
+    assert np.all(mk.nearest_site(points, sites[:0], cell) == -1)
 
 
 @pytest.mark.parametrize("n", [7, 40, 700])
