@@ -246,5 +246,8 @@ def test_a_sample_period_divides_the_memory_of_the_kept_samples(small_text):
 
 def test_a_run_reports_its_cpu_time(small):
     result = Simulation(small, duration=0.5).run()
-    assert 0 < result.cpu_time  # process CPU seconds of the loop (the measure on a shared machine)
+    # process CPU seconds of the loop (the measure on a shared machine): the loop runs on one
+    # thread, so no more than its wall time (the model build before it is not counted in either)
+    assert 0 < result.cpu_time <= result.wall_time + 0.005
+    assert 0 < sum(result.timings.values()) <= result.wall_time  # the parts lie inside the loop
     assert result.summary()["cpu_time"] == round(result.cpu_time, 6)
