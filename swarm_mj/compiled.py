@@ -261,8 +261,15 @@ def _image_push(fp: FloatArray, sh: FloatArray, g: int, x: float, y: float, d_i:
 def _pass1(fp: FloatArray, ip: IntArray, pa: FloatArray, na: int, grp: IntArray, shapes: FloatArray,
            refs: FloatArray, ra: FloatArray, obst: FloatArray, geom: FloatArray, cs: IntArray,
            order: IntArray, geom_o: FloatArray, cs_o: IntArray, order_o: IntArray, shape: FloatArray,
-           apf: FloatArray, vic: FloatArray, ca: FloatArray) -> int:
-    """Shape term, APF and velocity offset of each active robot; returns the number of pairs."""
+           apf: FloatArray, vic: FloatArray, ca: FloatArray, idx: IntArray, sensed_start: IntArray,
+           sensed: IntArray, pairs: IntArray) -> int:
+    """Shape term, APF and velocity offset of each active robot; returns the number of pairs, or -1
+    when ``sensed`` or ``pairs`` is too short for them.
+
+    The neighbour search is made here once: the robots that robot a senses go to
+    ``sensed[sensed_start[a]:sensed_start[a + 1]]`` (active indices, in the order of the cell
+    scan, which pass 2 sums in) and the pairs to ``pairs`` (2, P) (robot indices, i < j).
+    """
     adaptive = ip[ADAPTIVE] != 0
     shape_velocity = ip[SHAPE_VELOCITY] != 0
     d_fixed = fp[DET_RANGE]
@@ -279,7 +286,10 @@ def _pass1(fp: FloatArray, ip: IntArray, pa: FloatArray, na: int, grp: IntArray,
     md2 = fp[MIN_DISTANCE] ** 2.0
     kq2 = 2.0 * fp[K_Q]
     n_pairs = 0
+    n_sensed = 0
+    cap_sensed, cap_pairs = len(sensed), pairs.shape[1]
     for a in range(na):
+        sensed_start[a] = n_sensed
         g = grp[a]
         sh = shapes  # rows indexed sh[g, column]: slicing out a row per robot costs an incref
         x, y = pa[a, 0], pa[a, 1]
@@ -313,13 +323,18 @@ def _pass1(fp: FloatArray, ip: IntArray, pa: FloatArray, na: int, grp: IntArray,
                             continue
                         dist = np.sqrt(dist2)
                         a_senses = dist <= d_a
-                        if b > a and (a_senses or dist <= ra[b]):
-                            n_pairs += 1
+                        pair = b > a and (a_senses or dist <= ra[b])
                     else:
                         a_senses = dist2 <= dmax2
-                        if a_senses and b > a:
-                            n_pairs += 1
+                        pair = a_senses and b > a
+                    if pair:
+                        if n_pairs < cap_pairs:
+                            pairs[0, n_pairs], pairs[1, n_pairs] = idx[a], idx[b]
+                        n_pairs += 1
                     if a_senses:
+                        if n_sensed < cap_sensed:
+                            sensed[n_sensed] = b
+                        n_sensed += 1
                         r2 = max(dist2, md2)
                         mag = kq2 * c_a / (r2 * r2)
                         if fp[APF_TAPER] > 0.0:
@@ -370,6 +385,9 @@ def _pass1(fp: FloatArray, ip: IntArray, pa: FloatArray, na: int, grp: IntArray,
             if adaptive:
                 ux, uy = _bounded(ux, uy, fp[APF_ACCEL_MAX])
         apf[a, 0], apf[a, 1] = ux, uy
+    sensed_start[na] = n_sensed
+    if n_sensed > cap_sensed or n_pairs > cap_pairs:
+        return -1
     return n_pairs
 
 
@@ -486,15 +504,16 @@ def _deferred_update(weights: FloatArray, idx: IntArray, na: int, saved: FloatAr
 
 
 @njit(**_JIT)
-def _pass2(fp: FloatArray, ip: IntArray, pa: FloatArray, va: FloatArray, idx: IntArray, na: int,
-           grp: IntArray, vrefs: FloatArray, ra: FloatArray, geom: FloatArray, cs: IntArray,
-           order: IntArray, shape: FloatArray, apf: FloatArray, vic: FloatArray, wv: FloatArray,
+def _pass2(fp: FloatArray, ip: IntArray, va: FloatArray, idx: IntArray, na: int,
+           grp: IntArray, vrefs: FloatArray, sensed_start: IntArray, sensed: IntArray,
+           shape: FloatArray, apf: FloatArray, vic: FloatArray, wv: FloatArray,
            lev_nb: FloatArray, lev_tr: FloatArray, factors: FloatArray, phi: FloatArray,
            weights: FloatArray, dt: float, u_out: FloatArray,
            es_out: FloatArray, fh_out: FloatArray, deg_out: FloatArray, norm_out: FloatArray,
-           pair_i: IntArray, pair_j: IntArray, defer: bool, saved: FloatArray,
-           norm_prev: FloatArray) -> None:
+           defer: bool, saved: FloatArray, norm_prev: FloatArray) -> None:
     """e_iv, e_ivr, e_is (eq. 13-15), u (eq. 20) and the network with eq. (21), robot by robot.
+
+    Over the robots that pass 1 found each robot senses (``sensed``), in its order.
 
     ``weights`` are updated in place. With ``defer`` they are only read (f_hat needs the weights
     before the step): each robot's errors and drive go to ``saved`` for :func:`_deferred_update`,
@@ -502,16 +521,8 @@ def _pass2(fp: FloatArray, ip: IntArray, pa: FloatArray, va: FloatArray, idx: In
     ||decay Phi + drive (x) phi||^2 =
     decay^2 ||Phi||^2 + 2 decay drive . (Phi^T phi) + |drive|^2 ||phi||^2.
     """
-    adaptive = ip[ADAPTIVE] != 0
     shape_velocity = ip[SHAPE_VELOCITY] != 0
     apf_velocity = ip[APF_VELOCITY] != 0
-    d_fixed = fp[DET_RANGE]
-    dmax = d_fixed
-    if adaptive:
-        dmax = 0.0
-        for a in range(na):
-            dmax = max(dmax, ra[a])
-    dmax2 = dmax * dmax
     # the velocity each robot shares: v_j - v_jc (- v_js) with the APF as a velocity offset
     for a in range(na):
         wx, wy = va[a, 0], va[a, 1]
@@ -524,39 +535,14 @@ def _pass2(fp: FloatArray, ip: IntArray, pa: FloatArray, va: FloatArray, idx: In
     decay = 1.0 - dtg * fp[K_F]
     nb, nt = len(lev_nb), len(lev_tr)
     w2 = fp[RBF_WIDTH_SQ]
-    n_pairs = 0
     for a in range(na):
-        x, y = pa[a, 0], pa[a, 1]
-        d_a = ra[a] if adaptive else d_fixed
         evx = evy = 0.0
         degree = 0.0
-        cx_lo, cx_hi, cy_lo, cy_hi = _cell_span(x, y, geom)
-        ny = int(geom[4])
-        for cx in range(cx_lo, cx_hi + 1):
-            for c in range(cx * ny + cy_lo, cx * ny + cy_hi + 1):
-                for s in range(cs[c], cs[c + 1]):
-                    b = order[s]
-                    if b == a:
-                        continue
-                    dx, dy = x - pa[b, 0], y - pa[b, 1]
-                    dist2 = dx * dx + dy * dy
-                    if adaptive:
-                        if dist2 > dmax2:
-                            continue
-                        dist = np.sqrt(dist2)
-                        a_senses = dist <= d_a
-                        pair = b > a and (a_senses or dist <= ra[b])
-                    else:
-                        a_senses = dist2 <= dmax2
-                        pair = a_senses and b > a
-                    if pair:
-                        pair_i[n_pairs] = idx[a]
-                        pair_j[n_pairs] = idx[b]
-                        n_pairs += 1
-                    if a_senses:
-                        evx += wv[a, 0] - wv[b, 0]
-                        evy += wv[a, 1] - wv[b, 1]
-                        degree += 1.0
+        for s in range(sensed_start[a], sensed_start[a + 1]):
+            b = sensed[s]
+            evx += wv[a, 0] - wv[b, 0]
+            evy += wv[a, 1] - wv[b, 1]
+            degree += 1.0
         g = grp[a]
         evrx, evry = wv[a, 0] - vrefs[g, 0], wv[a, 1] - vrefs[g, 1]
         if shape_velocity and not apf_velocity:
@@ -756,10 +742,12 @@ def _adaptive_ranges(fp: FloatArray, pa: FloatArray, na: int, grp: IntArray, sha
 def _law_kernel(fp: FloatArray, ip: IntArray, pos: FloatArray, vel: FloatArray, idx: IntArray,
                 grp: IntArray, shapes: FloatArray, refs: FloatArray, ranges_all: FloatArray,
                 obst: FloatArray, wf: FloatArray, wi: IntArray, geoms: FloatArray, cs: IntArray,
-                cursor: IntArray, cs_o: IntArray, cursor_o: IntArray) -> int:
+                cursor: IntArray, cs_o: IntArray, cursor_o: IntArray, sensed_start: IntArray,
+                sensed: IntArray, pairs: IntArray) -> int:
     """First half of a step: the active robots into the workspace, the grids, pass 1.
 
-    Returns the number of neighbour pairs, so that the caller allocates them. The kernels return
+    Returns the number of neighbour pairs (in ``pairs``), or -1 when ``sensed`` or ``pairs`` is too
+    short (the caller grows them and calls again). The kernels return
     no arrays: boxing one runs Python code (numba unpickles its dtype) where a Ctrl-C would land as
     a SystemError instead of a KeyboardInterrupt.
     """
@@ -781,7 +769,7 @@ def _law_kernel(fp: FloatArray, ip: IntArray, pos: FloatArray, vel: FloatArray, 
     if len(obst):
         _grid_build(obst, len(obst), fp[OBSTACLE_RANGE], cs_o, cursor_o, wi[1], geoms[1])
     return _pass1(fp, ip, pa, na, grp, shapes, refs, ra, obst, geoms[0], cs, wi[0], geoms[1], cs_o,
-                  wi[1], wf[2], wf[3], wf[4], wf[6, :, 1])
+                  wi[1], wf[2], wf[3], wf[4], wf[6, :, 1], idx, sensed_start, sensed, pairs)
 
 
 @njit(**_JIT)
@@ -790,17 +778,17 @@ def _network_kernel(fp: FloatArray, ip: IntArray, idx: IntArray, grp: IntArray, 
                     lev_tr: FloatArray, weights: FloatArray, dt: float,
                     wf: FloatArray, wi: IntArray, geoms: FloatArray, cs: IntArray, cursor: IntArray,
                     factors: FloatArray, phi: FloatArray, sorted_xy: FloatArray, in_region: IntArray,
-                    defer: bool,
+                    defer: bool, sensed_start: IntArray, sensed: IntArray,
                     saved: FloatArray, norm_prev: FloatArray, u: FloatArray, e_s: FloatArray,
-                    f_hat: FloatArray, degree: FloatArray, norm: FloatArray, pair_i: IntArray,
-                    pair_j: IntArray, out_ranges: FloatArray, new_ranges: FloatArray) -> None:
+                    f_hat: FloatArray, degree: FloatArray, norm: FloatArray,
+                    out_ranges: FloatArray, new_ranges: FloatArray) -> None:
     """Second half: pass 2 (errors, law, network and eq. 21) and the adaptive range rule, into the
     caller's arrays (u, e_s, f_hat, degree, norm, out_ranges zeroed; new_ranges the old ranges)."""
     na = len(idx)
     pa, ra = wf[0], wf[6, :, 0]
-    _pass2(fp, ip, pa, wf[1], idx, na, grp, vrefs, ra, geoms[0], cs, wi[0], wf[2], wf[3], wf[4], wf[5],
-           lev_nb, lev_tr, factors, phi, weights, dt, u, e_s, f_hat, degree, norm, pair_i,
-           pair_j, defer, saved, norm_prev)
+    _pass2(fp, ip, wf[1], idx, na, grp, vrefs, sensed_start, sensed, wf[2], wf[3], wf[4], wf[5],
+           lev_nb, lev_tr, factors, phi, weights, dt, u, e_s, f_hat, degree, norm, defer, saved,
+           norm_prev)
     for a in range(na):
         out_ranges[idx[a]] = ra[a]
     if ip[ADAPTIVE] != 0 and na:
@@ -887,6 +875,8 @@ class _Workspace:
         self.cursor = np.zeros(cap, dtype=np.int64)
         self.cs_o = np.zeros(cap + 1, dtype=np.int64)
         self.cursor_o = np.zeros(cap, dtype=np.int64)
+        self.sensed_start = np.zeros(n + 1, dtype=np.int64)  # pass 1's neighbour lists, for pass 2
+        self.grow_lists(16 * n + 64)
         self.factors = np.zeros((4, n_factors))
         self.phi = np.zeros(n_centres)
         self.sorted_xy = np.zeros((2, n))  # positions in the order of the horizon's cells
@@ -900,6 +890,12 @@ class _Workspace:
         self.norm_of: FloatArray | None = None  # the weights norm_prev is of
         self.factors_bg = np.zeros((4, n_factors))
         self.phi_bg = np.zeros(n_centres)
+
+
+    def grow_lists(self, capacity: int) -> None:
+        """Room for ``capacity`` sensed neighbours and as many pairs."""
+        self.sensed = np.zeros(capacity, dtype=np.int64)
+        self.pairs = np.zeros((2, capacity), dtype=np.int64)
 
 
 @functools.lru_cache(maxsize=4)
@@ -1005,16 +1001,21 @@ def _step(params: ctl.ControllerParams, state: ctl.ControllerState, obs: ctl.Obs
     # The kernels update the weights in place (see _update): the pure step updates a copy, in
     # the same memory layout, so that the same compiled loops (and sums) serve both.
     new_weights = weights if (not params.network or in_place) else weights.copy(order="K")
-    n_pairs = _law_kernel(fp, ip, pos, vel, idx, grp, shapes, refs, ranges_all, obst, ws.wf, ws.wi,
-                          ws.geoms, ws.cs, ws.cursor, ws.cs_o, ws.cursor_o)
+    while True:
+        n_pairs = _law_kernel(fp, ip, pos, vel, idx, grp, shapes, refs, ranges_all, obst, ws.wf, ws.wi,
+                              ws.geoms, ws.cs, ws.cursor, ws.cs_o, ws.cursor_o, ws.sensed_start,
+                              ws.sensed, ws.pairs)
+        if n_pairs >= 0:
+            break
+        ws.grow_lists(2 * len(ws.sensed))  # pass 1 is a function of its inputs: called again
     u, e_s, f_hat = np.zeros((3, n, 2))  # the (N, 2) outputs in one allocation, the (N,) in another
     degree, norm, out_ranges = np.zeros((3, n))
-    pair_i, pair_j = np.empty(n_pairs, dtype=np.int64), np.empty(n_pairs, dtype=np.int64)
+    pair_i, pair_j = ws.pairs[:, :n_pairs].copy()  # the step's own, one allocation
     new_ranges = ranges_all.copy()
     _network_kernel(fp, ip, idx, grp, shapes, refs, vrefs, hdisc, ctl.DENSITY_TOLERANCE, lev_nb, lev_tr,
                     new_weights, float(dt), ws.wf, ws.wi, ws.geoms, ws.cs, ws.cursor, ws.factors,
-                    ws.phi, ws.sorted_xy, ws.in_region, defer, ws.saved, ws.norm_prev, u, e_s, f_hat,
-                    degree, norm, pair_i, pair_j, out_ranges, new_ranges)
+                    ws.phi, ws.sorted_xy, ws.in_region, defer, ws.sensed_start, ws.sensed, ws.saved,
+                    ws.norm_prev, u, e_s, f_hat, degree, norm, out_ranges, new_ranges)
     if defer:
         ws.norm_prev[idx] = norm[idx]
         decay = 1.0 - float(dt) * params.gamma * params.k_F
