@@ -231,9 +231,34 @@ def _cell_span(x: float, y: float, geom: FloatArray) -> tuple[int, int, int, int
 
 
 @njit(**_JIT)
+def _image_beyond_reach(fp: FloatArray, sh: FloatArray, g: int, x: float, y: float, d_i: float) -> bool:
+    """Whether a robot at rel = (x, y) in a region without a hole surely senses no mirror image:
+    it is outside (gap <= 0), or its image lies beyond d_i (boundary_image_factor gap > d_i).
+
+    From the squared level and sqrt instead of the two hypots that decide exactly: the slack,
+    1e-9 of the distances involved, is far wider than the two forms' rounding apart (about 1e-15
+    of them), so a robot this says yes to gets no push from :func:`_image_push` either; near the
+    centre (level below 1e-10) the exact path decides.
+    """
+    qx, qy = _frame(sh, g, x, y)
+    u, w = qx * sh[g, IA], qy * sh[g, IB]
+    rho2 = u * u + w * w
+    if rho2 >= 1.0 + 1e-9:
+        return True
+    if not rho2 >= 1e-20:  # (NaN included)
+        return False
+    rho = np.sqrt(rho2)
+    span = np.sqrt(x * x + y * y) / rho  # dist / rho_out, m
+    reach = fp[IMAGE_FACTOR] * ((1.0 - rho) * span)  # to the image, m
+    return reach > d_i + 1e-9 * (d_i + fp[IMAGE_FACTOR] * span)
+
+
+@njit(**_JIT)
 def _image_push(fp: FloatArray, sh: FloatArray, g: int, x: float, y: float, d_i: float,
                 c_i: float) -> tuple[float, float]:
     """controller.boundary_image_push for one robot at rel = (x, y): its mirror images' APF push."""
+    if sh[g, SHOLE] == 0.0 and _image_beyond_reach(fp, sh, g, x, y, d_i):
+        return 0.0, 0.0  # (what the loop below leaves for it, without its two hypots)
     _, gx0, gy0, _, gx1, gy1 = _region_gradient(sh, g, x, y, sh[g, U_OUT], sh[g, U_IN])
     rho_out, rho_in = _levels(sh, g, x, y)
     dist = np.hypot(x, y)

@@ -234,6 +234,34 @@ def test_disc_points_on_the_region_boundary_are_decided_as_the_reference_decides
     _assert_same_step(params, state, obs)
 
 
+def test_boundary_images_at_the_edge_of_a_robots_range_push_as_the_reference_pushes():
+    # a robot's mirror image pushes when boundary_image_factor * gap <= d_i; the compiled step
+    # rules most robots out from squared levels first, with a slack: put images a hair (1e-13 of
+    # d_i) inside and outside each robot's range, where only the exact test can decide, and robots
+    # far inside and outside the region, which the cheap test rules out
+    params = ctl.ControllerParams()
+    for shape in (regions.Shape(a=9.0, b=6.0, angle=0.6), regions.circle(7.0)):
+        ref = np.array([0.4, -0.2])
+        rng = np.random.default_rng(5)
+        rel = []
+        while len(rel) < 24:  # 2.5 m apart: no robot senses another, each push is the image's own
+            q = rng.uniform(-9.0, 9.0, 2)
+            if all(np.hypot(*(q - o)) > 2.5 for o in rel):
+                rel.append(q)
+        rel = np.array(rel)
+        rho, _ = regions.normalized_level(shape, rel)
+        dist = np.hypot(rel[:, 0], rel[:, 1])
+        reach = params.boundary_image_factor * (1.0 - rho) * dist / rho  # to the image, m
+        edge = (reach > 0.3) & (reach < params.sensing_horizon)
+        assert edge.sum() >= 6 and (~edge).sum() >= 4
+        side = np.where(np.arange(len(rel)) % 2 == 0, 1.0 + 1e-13, 1.0 - 1e-13)
+        ranges = np.where(edge, reach * side, 2.0)
+        p = rel + ref
+        obs = ctl.Observation(p, np.zeros_like(p), ref, np.zeros(2), shape, np.ones(len(p), bool))
+        state = ctl.ControllerState(ctl.initial_state(params, len(p)).weights, ranges)
+        _assert_same_step(params, state, obs)
+
+
 # --- the gradients against finite differences of the potentials -------------------------------------
 
 
