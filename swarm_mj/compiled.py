@@ -764,18 +764,13 @@ def _adaptive_ranges(fp: FloatArray, pa: FloatArray, na: int, grp: IntArray, sha
 
 
 @njit(**_JIT)
-def _law_kernel(fp: FloatArray, ip: IntArray, pos: FloatArray, vel: FloatArray, idx: IntArray,
+def _first_half(fp: FloatArray, ip: IntArray, pos: FloatArray, vel: FloatArray, idx: IntArray,
                 grp: IntArray, shapes: FloatArray, refs: FloatArray, ranges_all: FloatArray,
                 obst: FloatArray, wf: FloatArray, wi: IntArray, geoms: FloatArray, cs: IntArray,
                 cursor: IntArray, cs_o: IntArray, cursor_o: IntArray, sensed_start: IntArray,
                 sensed: IntArray, pairs: IntArray) -> int:
-    """First half of a step: the active robots into the workspace, the grids, pass 1.
-
-    Returns the number of neighbour pairs (in ``pairs``), or -1 when ``sensed`` or ``pairs`` is too
-    short (the caller grows them and calls again). The kernels return
-    no arrays: boxing one runs Python code (numba unpickles its dtype) where a Ctrl-C would land as
-    a SystemError instead of a KeyboardInterrupt.
-    """
+    """First half of a step: the active robots into the workspace, the grids, pass 1. Returns the
+    number of neighbour pairs (in ``pairs``), or -1 when ``sensed`` or ``pairs`` is too short."""
     na = len(idx)
     pa, va = wf[0], wf[1]
     ra = wf[6, :, 0]
@@ -798,7 +793,7 @@ def _law_kernel(fp: FloatArray, ip: IntArray, pos: FloatArray, vel: FloatArray, 
 
 
 @njit(**_JIT)
-def _network_kernel(fp: FloatArray, ip: IntArray, idx: IntArray, grp: IntArray, shapes: FloatArray,
+def _second_half(fp: FloatArray, ip: IntArray, idx: IntArray, grp: IntArray, shapes: FloatArray,
                     refs: FloatArray, vrefs: FloatArray, hdisc: FloatArray, tol: float, lev_nb: FloatArray,
                     lev_tr: FloatArray, weights: FloatArray, dt: float,
                     wf: FloatArray, wi: IntArray, geoms: FloatArray, cs: IntArray, cursor: IntArray,
@@ -819,6 +814,34 @@ def _network_kernel(fp: FloatArray, ip: IntArray, idx: IntArray, grp: IntArray, 
     if ip[ADAPTIVE] != 0 and na:
         _adaptive_ranges(fp, pa, na, grp, shapes, refs, ra, hdisc, tol, dt, geoms[2], cs, cursor,
                          wi[0], sorted_xy, in_region, idx, new_ranges)
+
+
+@njit(**_JIT)
+def _step_kernel(fp: FloatArray, ip: IntArray, pos: FloatArray, vel: FloatArray, idx: IntArray,
+                 grp: IntArray, shapes: FloatArray, refs: FloatArray, vrefs: FloatArray,
+                 ranges_all: FloatArray, obst: FloatArray, hdisc: FloatArray, tol: float,
+                 lev_nb: FloatArray, lev_tr: FloatArray, weights: FloatArray, dt: float, wf: FloatArray,
+                 wi: IntArray, geoms: FloatArray, cs: IntArray, cursor: IntArray, cs_o: IntArray,
+                 cursor_o: IntArray, factors: FloatArray, phi: FloatArray, sorted_xy: FloatArray,
+                 in_region: IntArray, defer: bool, sensed_start: IntArray, sensed: IntArray,
+                 pairs: IntArray, saved: FloatArray, norm_prev: FloatArray, u: FloatArray,
+                 e_s: FloatArray, f_hat: FloatArray, degree: FloatArray, norm: FloatArray,
+                 out_ranges: FloatArray, new_ranges: FloatArray) -> int:
+    """A whole step in one call (each call from Python costs about 60 ns per array argument):
+    :func:`_first_half`, then :func:`_second_half`. Returns the number of pairs, or -1 when the
+    neighbour lists are too short: nothing but pass 1's scratch has then been written (the weights
+    not yet updated), and the caller grows the lists and calls again.
+
+    The kernels return no arrays: boxing one runs Python code (numba unpickles its dtype) where a
+    Ctrl-C would land as a SystemError instead of a KeyboardInterrupt.
+    """
+    n_pairs = _first_half(fp, ip, pos, vel, idx, grp, shapes, refs, ranges_all, obst, wf, wi, geoms, cs,
+                          cursor, cs_o, cursor_o, sensed_start, sensed, pairs)
+    if n_pairs >= 0:
+        _second_half(fp, ip, idx, grp, shapes, refs, vrefs, hdisc, tol, lev_nb, lev_tr, weights, dt, wf, wi,
+                     geoms, cs, cursor, factors, phi, sorted_xy, in_region, defer, sensed_start, sensed,
+                     saved, norm_prev, u, e_s, f_hat, degree, norm, out_ranges, new_ranges)
+    return n_pairs
 
 
 # --- Python side: packing, workspace, the public step ----------------------------------------------------
@@ -1026,21 +1049,19 @@ def _step(params: ctl.ControllerParams, state: ctl.ControllerState, obs: ctl.Obs
     # The kernels update the weights in place (see _update): the pure step updates a copy, in
     # the same memory layout, so that the same compiled loops (and sums) serve both.
     new_weights = weights if (not params.network or in_place) else weights.copy(order="K")
-    while True:
-        n_pairs = _law_kernel(fp, ip, pos, vel, idx, grp, shapes, refs, ranges_all, obst, ws.wf, ws.wi,
-                              ws.geoms, ws.cs, ws.cursor, ws.cs_o, ws.cursor_o, ws.sensed_start,
-                              ws.sensed, ws.pairs)
-        if n_pairs >= 0:
-            break
-        ws.grow_lists(2 * len(ws.sensed))  # pass 1 is a function of its inputs: called again
     u, e_s, f_hat = np.zeros((3, n, 2))  # the (N, 2) outputs in one allocation, the (N,) in another
     degree, norm, out_ranges = np.zeros((3, n))
-    pair_i, pair_j = ws.pairs[:, :n_pairs].copy()  # the step's own, one allocation
     new_ranges = ranges_all.copy()
-    _network_kernel(fp, ip, idx, grp, shapes, refs, vrefs, hdisc, ctl.DENSITY_TOLERANCE, lev_nb, lev_tr,
-                    new_weights, float(dt), ws.wf, ws.wi, ws.geoms, ws.cs, ws.cursor, ws.factors,
-                    ws.phi, ws.sorted_xy, ws.in_region, defer, ws.sensed_start, ws.sensed, ws.saved,
-                    ws.norm_prev, u, e_s, f_hat, degree, norm, out_ranges, new_ranges)
+    while True:
+        n_pairs = _step_kernel(fp, ip, pos, vel, idx, grp, shapes, refs, vrefs, ranges_all, obst, hdisc,
+                               ctl.DENSITY_TOLERANCE, lev_nb, lev_tr, new_weights, float(dt), ws.wf, ws.wi,
+                               ws.geoms, ws.cs, ws.cursor, ws.cs_o, ws.cursor_o, ws.factors, ws.phi,
+                               ws.sorted_xy, ws.in_region, defer, ws.sensed_start, ws.sensed, ws.pairs,
+                               ws.saved, ws.norm_prev, u, e_s, f_hat, degree, norm, out_ranges, new_ranges)
+        if n_pairs >= 0:
+            break
+        ws.grow_lists(2 * len(ws.sensed))  # nothing was written but pass 1's scratch: called again
+    pair_i, pair_j = ws.pairs[:, :n_pairs].copy()  # the step's own, one allocation
     if defer:
         ws.norm_prev[idx] = norm[idx]
         decay = 1.0 - float(dt) * params.gamma * params.k_F
@@ -1110,4 +1131,30 @@ def wait() -> None:
     _DEFERRED.wait()
 
 
+def warm_up(params: ctl.ControllerParams, deferred: bool = False) -> None:
+    """Load (in a process's first call; the first time ever, compile) the step's kernels for the
+    argument types the step loop passes, so that neither a run's first control step nor its CPU
+    time includes it (about 30 ms from numba's cache).
+
+    One step of three robots on throwaway weights, its positions, velocities and reference
+    read-only as the loop's :class:`~swarm_mj.control_api.Sensed` views are (numba compiles a
+    read-only array as a type of its own). ``deferred``: :func:`step_deferred`'s kernels too.
+    """
+    p = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])
+    v, ref = np.zeros((3, 2)), np.zeros((1, 2))
+    active = np.ones(3, dtype=bool)
+    for a in (p, v, ref, active):
+        a.flags.writeable = False
+    obs = ctl.Observation(p, v, ref[0], ref[0], regions.circle(5.0), active)
+    state = ctl.initial_state(params, 3)
+    if not compilable(state, obs):
+        return
+    _step(params, state, obs, 0.01, True, False)
+    if deferred and params.network:
+        _step(params, state, obs, 0.01, True, True)
+        _DEFERRED.wait()
+
+
 step_deferred.wait = wait  # type: ignore[attr-defined]  # what the step loop calls after its last step
+step.warm_up = warm_up  # type: ignore[attr-defined]  # what PaperController.reset calls
+step_deferred.warm_up = functools.partial(warm_up, deferred=True)  # type: ignore[attr-defined]

@@ -262,6 +262,42 @@ def test_boundary_images_at_the_edge_of_a_robots_range_push_as_the_reference_pus
         _assert_same_step(params, state, obs)
 
 
+_LOADS_IN_LOOP = """
+import json, sys
+from swarm_mj import compiled
+from swarm_mj.config import load_scenario, scenario_path
+from swarm_mj.sim import Simulation
+kernels = (compiled._step_kernel, compiled._deferred_update)
+found = []
+for step in ("compiled", "deferred"):
+    for name, overrides in json.loads(sys.argv[1]):
+        sim = Simulation(load_scenario(scenario_path(name), overrides), duration=0.06, step=step)
+        before = [len(k.signatures) for k in kernels]
+        status = sim.run().status
+        found.append([name, step, status, [len(k.signatures) - b for k, b in zip(kernels, before)]])
+print(json.dumps(found))
+"""
+
+
+def test_the_step_loop_loads_no_control_kernel_of_its_own():
+    # PaperController.reset warms the kernels up (compiled.warm_up) for the argument types the loop
+    # passes: a kernel loaded (or compiled) inside the loop would count in the run's CPU time. In
+    # a fresh process, where nothing else has loaded them yet
+    import subprocess
+    import sys
+
+    cases = [["narrow_space", {}],
+             ["robot_loss", {"events.0.fail.time": "0.02", "events.0.fail.mode": "inert"}],  # bodies
+             ["merging", {}]]  # several groups
+    done = subprocess.run([sys.executable, "-c", _LOADS_IN_LOOP, json.dumps(cases)], capture_output=True,
+                          text=True, check=True, timeout=300)
+    found = json.loads(done.stdout)
+    assert len(found) == 6
+    for name, step, status, loaded in found:
+        assert status == "completed", (name, step)
+        assert loaded == [0, 0], (name, step)
+
+
 # --- the gradients against finite differences of the potentials -------------------------------------
 
 
