@@ -335,37 +335,37 @@ def _pass1(fp: FloatArray, ip: IntArray, pa: FloatArray, na: int, grp: IntArray,
         ux = uy = 0.0
         cx_lo, cx_hi, cy_lo, cy_hi = _cell_span(x, y, geom)
         ny = int(geom[4])
+        # the cells cy_lo..cy_hi of a column are one run of order, scanned in the same order
         for cx in range(cx_lo, cx_hi + 1):
-            for c in range(cx * ny + cy_lo, cx * ny + cy_hi + 1):
-                for s in range(cs[c], cs[c + 1]):
-                    b = order[s]
-                    if b == a:
+            for s in range(cs[cx * ny + cy_lo], cs[cx * ny + cy_hi + 1]):
+                b = order[s]
+                if b == a:
+                    continue
+                dx, dy = x - pa[b, 0], y - pa[b, 1]
+                dist2 = dx * dx + dy * dy
+                if adaptive:
+                    if dist2 > dmax2:
                         continue
-                    dx, dy = x - pa[b, 0], y - pa[b, 1]
-                    dist2 = dx * dx + dy * dy
-                    if adaptive:
-                        if dist2 > dmax2:
-                            continue
-                        dist = np.sqrt(dist2)
-                        a_senses = dist <= d_a
-                        pair = b > a and (a_senses or dist <= ra[b])
-                    else:
-                        a_senses = dist2 <= dmax2
-                        pair = a_senses and b > a
-                    if pair:
-                        if n_pairs < cap_pairs:
-                            pairs[0, n_pairs], pairs[1, n_pairs] = idx[a], idx[b]
-                        n_pairs += 1
-                    if a_senses:
-                        if n_sensed < cap_sensed:
-                            sensed[n_sensed] = b
-                        n_sensed += 1
-                        r2 = max(dist2, md2)
-                        mag = kq2 * c_a / (r2 * r2)
-                        if fp[APF_TAPER] > 0.0:
-                            mag = mag * _taper(fp, np.sqrt(r2), d_a)
-                        ux += mag * dx
-                        uy += mag * dy
+                    dist = np.sqrt(dist2)
+                    a_senses = dist <= d_a
+                    pair = b > a and (a_senses or dist <= ra[b])
+                else:
+                    a_senses = dist2 <= dmax2
+                    pair = a_senses and b > a
+                if pair:
+                    if n_pairs < cap_pairs:
+                        pairs[0, n_pairs], pairs[1, n_pairs] = idx[a], idx[b]
+                    n_pairs += 1
+                if a_senses:
+                    if n_sensed < cap_sensed:
+                        sensed[n_sensed] = b
+                    n_sensed += 1
+                    r2 = max(dist2, md2)
+                    mag = kq2 * c_a / (r2 * r2)
+                    if fp[APF_TAPER] > 0.0:
+                        mag = mag * _taper(fp, np.sqrt(r2), d_a)
+                    ux += mag * dx
+                    uy += mag * dy
         if adaptive and ip[IMAGES] != 0:
             px, py = _image_push(fp, sh, g, relx, rely, d_a, c_a)
             ux += px
@@ -377,16 +377,15 @@ def _pass1(fp: FloatArray, ip: IntArray, pa: FloatArray, na: int, grp: IntArray,
             cx_lo, cx_hi, cy_lo, cy_hi = _cell_span(x, y, geom_o)
             nyo = int(geom_o[4])
             for cx in range(cx_lo, cx_hi + 1):
-                for c in range(cx * nyo + cy_lo, cx * nyo + cy_hi + 1):
-                    for s in range(cs_o[c], cs_o[c + 1]):
-                        b = order_o[s]
-                        dx, dy = x - obst[b, 0], y - obst[b, 1]
-                        dist2 = dx * dx + dy * dy
-                        if dist2 <= r_o2:
-                            r2 = max(dist2, md2)
-                            mag = kq2 * fp[APF_C] / (r2 * r2)
-                            ox += mag * dx
-                            oy += mag * dy
+                for s in range(cs_o[cx * nyo + cy_lo], cs_o[cx * nyo + cy_hi + 1]):
+                    b = order_o[s]
+                    dx, dy = x - obst[b, 0], y - obst[b, 1]
+                    dist2 = dx * dx + dy * dy
+                    if dist2 <= r_o2:
+                        r2 = max(dist2, md2)
+                        mag = kq2 * fp[APF_C] / (r2 * r2)
+                        ox += mag * dx
+                        oy += mag * dy
             ox, oy = _bounded(ox, oy, fp[APF_ACCEL_MAX])
         if ip[APF_VELOCITY] != 0:
             # controller.apf_velocity_offset: v_ic, then the APF leaves u (only the bodies push)
@@ -1061,7 +1060,7 @@ def _step(params: ctl.ControllerParams, state: ctl.ControllerState, obs: ctl.Obs
         if n_pairs >= 0:
             break
         ws.grow_lists(2 * len(ws.sensed))  # nothing was written but pass 1's scratch: called again
-    pair_i, pair_j = ws.pairs[:, :n_pairs].copy()  # the step's own, one allocation
+    pairs = ws.pairs[:, :n_pairs].copy()  # the step's own, one allocation
     if defer:
         ws.norm_prev[idx] = norm[idx]
         decay = 1.0 - float(dt) * params.gamma * params.k_F
@@ -1073,9 +1072,9 @@ def _step(params: ctl.ControllerParams, state: ctl.ControllerState, obs: ctl.Obs
         all_weights = state.weights  # written through the transposed view
     else:
         all_weights = new_weights.transpose(0, 2, 1)
-    output = ctl.ControlOutput(u=u, e_s=e_s, f_hat=f_hat, degree=degree, pairs=(pair_i, pair_j),
-                               ranges=out_ranges, weight_norm_sq=norm)
-    return output, ctl.ControllerState(weights=all_weights, ranges=new_ranges)
+    # positional, in the fields' order (keywords cost 0.3 us a step more)
+    output = ctl.ControlOutput(u, e_s, f_hat, degree, (pairs[0], pairs[1]), out_ranges, norm)
+    return output, ctl.ControllerState(all_weights, new_ranges)
 
 
 class _Pending:
