@@ -13,9 +13,9 @@ Per control step, for the robots that are active (eq. numbers of Lan et al. 2018
    -k_q grad Psi_i over the robots it senses (eq. 9-12; with each robot's own range d_i and APF
    constant c_i in ``"adaptive"`` range mode), its boundary images, the inert bodies it sees, and,
    with ``apf_mode="velocity"``, the offset v_ic (with outside-yields) and the velocity it shares
-   with its neighbours, v_i - v_is - v_ic.
-2. Pass 2, per robot i: e_iv (eq. 13) over the robots it senses, e_ivr (eq. 14), e_is (eq. 15),
-   u_i (eq. 20), and the network fused with the adaptive law: the Gaussian basis phi(mu_i)
+   with its neighbours, v_i - v_is - v_ic. The robots each robot senses, and the pairs, are kept.
+2. Pass 2, per robot i: e_iv (eq. 13) over the robots it senses (pass 1's lists), e_ivr (eq. 14),
+   e_is (eq. 15), u_i (eq. 20), and the network fused with the adaptive law: the Gaussian basis phi(mu_i)
    (eq. 19, a product of one exponential per axis of the centre grid), f_hat = Phi_i^T phi and
    one explicit-Euler step of eq. (21), each weight read and written once.
 3. In ``"adaptive"`` range mode, the range rule: the density count within the sensing horizon
@@ -23,7 +23,8 @@ Per control step, for the robots that are active (eq. numbers of Lan et al. 2018
    ``DENSITY_TOLERANCE``), then the first-order filter on d_i.
 
 Neighbours are found through a uniform cell grid (a counting sort of the robots into cells at
-least one search radius wide), so a step is O(N k) for k neighbours per robot.
+least one search radius wide), so a step is O(N k) for k neighbours per robot. The whole step is
+one compiled call (:func:`_step_kernel`); :func:`warm_up` loads it before a run's step loop.
 
 Every mode combination of ``ControllerParams`` is compiled; :func:`step` falls back to
 :func:`swarm_mj.controller.step` only for weights that are not float64 (nothing in the package
