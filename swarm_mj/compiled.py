@@ -820,15 +820,16 @@ def _second_half(fp: FloatArray, ip: IntArray, idx: IntArray, grp: IntArray, sha
 def _step_kernel(fp: FloatArray, ip: IntArray, pos: FloatArray, vel: FloatArray, idx: IntArray,
                  grp: IntArray, shapes: FloatArray, refs: FloatArray, vrefs: FloatArray,
                  ranges_all: FloatArray, obst: FloatArray, hdisc: FloatArray, tol: float,
-                 lev_nb: FloatArray, lev_tr: FloatArray, weights: FloatArray, dt: float, wf: FloatArray,
+                 lev_nb: FloatArray, lev_tr: FloatArray, weights: FloatArray, dt: float, defer: bool,
+                 u: FloatArray, e_s: FloatArray, f_hat: FloatArray, degree: FloatArray,
+                 norm: FloatArray, out_ranges: FloatArray, new_ranges: FloatArray, wf: FloatArray,
                  wi: IntArray, geoms: FloatArray, cs: IntArray, cursor: IntArray, cs_o: IntArray,
                  cursor_o: IntArray, factors: FloatArray, phi: FloatArray, sorted_xy: FloatArray,
-                 in_region: IntArray, defer: bool, sensed_start: IntArray, sensed: IntArray,
-                 pairs: IntArray, saved: FloatArray, norm_prev: FloatArray, u: FloatArray,
-                 e_s: FloatArray, f_hat: FloatArray, degree: FloatArray, norm: FloatArray,
-                 out_ranges: FloatArray, new_ranges: FloatArray) -> int:
+                 in_region: IntArray, sensed_start: IntArray, sensed: IntArray, pairs: IntArray,
+                 saved: FloatArray, norm_prev: FloatArray) -> int:
     """A whole step in one call (each call from Python costs about 60 ns per array argument):
-    :func:`_first_half`, then :func:`_second_half`. Returns the number of pairs, or -1 when the
+    :func:`_first_half`, then :func:`_second_half`; the workspace's arrays last, as
+    :attr:`_Workspace.scratch` holds them. Returns the number of pairs, or -1 when the
     neighbour lists are too short: nothing but pass 1's scratch has then been written (the weights
     not yet updated), and the caller grows the lists and calls again.
 
@@ -924,7 +925,6 @@ class _Workspace:
         self.cs_o = np.zeros(cap + 1, dtype=np.int64)
         self.cursor_o = np.zeros(cap, dtype=np.int64)
         self.sensed_start = np.zeros(n + 1, dtype=np.int64)  # pass 1's neighbour lists, for pass 2
-        self.grow_lists(16 * n + 64)
         self.factors = np.zeros((4, n_factors))
         self.phi = np.zeros(n_centres)
         self.sorted_xy = np.zeros((2, n))  # positions in the order of the horizon's cells
@@ -938,12 +938,17 @@ class _Workspace:
         self.norm_of: FloatArray | None = None  # the weights norm_prev is of
         self.factors_bg = np.zeros((4, n_factors))
         self.phi_bg = np.zeros(n_centres)
+        self.grow_lists(16 * n + 64)
 
 
     def grow_lists(self, capacity: int) -> None:
         """Room for ``capacity`` sensed neighbours and as many pairs."""
         self.sensed = np.zeros(capacity, dtype=np.int64)
         self.pairs = np.zeros((2, capacity), dtype=np.int64)
+        # _step_kernel's last arguments, in its order (one tuple: 16 attribute reads less a step)
+        self.scratch = (self.wf, self.wi, self.geoms, self.cs, self.cursor, self.cs_o, self.cursor_o,
+                        self.factors, self.phi, self.sorted_xy, self.in_region, self.sensed_start,
+                        self.sensed, self.pairs, self.saved, self.norm_prev)
 
 
 @functools.lru_cache(maxsize=4)
@@ -1054,10 +1059,8 @@ def _step(params: ctl.ControllerParams, state: ctl.ControllerState, obs: ctl.Obs
     new_ranges = ranges_all.copy()
     while True:
         n_pairs = _step_kernel(fp, ip, pos, vel, idx, grp, shapes, refs, vrefs, ranges_all, obst, hdisc,
-                               ctl.DENSITY_TOLERANCE, lev_nb, lev_tr, new_weights, float(dt), ws.wf, ws.wi,
-                               ws.geoms, ws.cs, ws.cursor, ws.cs_o, ws.cursor_o, ws.factors, ws.phi,
-                               ws.sorted_xy, ws.in_region, defer, ws.sensed_start, ws.sensed, ws.pairs,
-                               ws.saved, ws.norm_prev, u, e_s, f_hat, degree, norm, out_ranges, new_ranges)
+                               ctl.DENSITY_TOLERANCE, lev_nb, lev_tr, new_weights, float(dt), defer, u, e_s,
+                               f_hat, degree, norm, out_ranges, new_ranges, *ws.scratch)
         if n_pairs >= 0:
             break
         ws.grow_lists(2 * len(ws.sensed))  # nothing was written but pass 1's scratch: called again

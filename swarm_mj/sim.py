@@ -204,7 +204,7 @@ class Simulation:
             self.model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONTACT
         self.data = mujoco.MjData(self.model)
         self._warning_counts = self.data.warning.number  # (mjNWARNING,), a view that MuJoCo updates
-        self._fatal_warnings = np.array([int(w) for w, _ in _WARNINGS])
+        self._fatal_warnings = tuple(int(w) for w, _ in _WARNINGS)
         n = scenario.robots.count
         self.index: ModelIndex = index_model(self.model, n, len(scenario.walls))
         start = sample_initial_state(scenario)
@@ -255,6 +255,8 @@ class Simulation:
 
     def _fail_due(self, t: float) -> None:
         """Apply the failures due at time t (their robots stop being controlled and sensed)."""
+        if not self._failures:
+            return
         due = [(k, ev) for k, ev in self._failures if t >= ev.time - 1e-9]
         if not due:
             return
@@ -300,7 +302,11 @@ class Simulation:
 
     def _warned(self) -> bool:
         """Whether MuJoCo raised one of the warnings that end a run (:data:`_WARNINGS`)."""
-        return bool(self._warning_counts[self._fatal_warnings].any())
+        counts = self._warning_counts
+        for w in self._fatal_warnings:  # three scalar reads: a quarter of a fancy index and any()
+            if counts[w]:
+                return True
+        return False
 
     def _divergence(self, t: float, p: FloatArray, v: FloatArray) -> str:
         limit = self.scenario.simulation.speed_limit

@@ -113,6 +113,23 @@ def test_divergence_stops_the_run_and_keeps_what_was_recorded(small):
     assert not result.passed
 
 
+@pytest.mark.parametrize("warning", [mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_CONTACTFULL])
+def test_a_mujoco_warning_mid_run_ends_it_at_the_next_control_step(small, warning):
+    # MuJoCo counts its warnings in data.warning; the loop reads the counters every control step
+    sim = Simulation(small, dynamics="ideal", duration=1.0)
+
+    def probe(m, d):  # called before each mj_step: raise the counter once the run is under way
+        if d.time >= 0.3:
+            d.warning[int(warning)].number = 1
+
+    sim.step_probe = probe
+    result = sim.run()
+    assert result.status == "diverged"
+    assert "MuJoCo" in result.message
+    assert 0.3 < float(result.message.split("t=")[1].split(" ")[0]) <= 0.3 + 0.011  # the next one
+    assert result.times[-1] < 0.31
+
+
 @pytest.mark.parametrize("dynamics", ["contact", "ideal"])
 def test_same_seed_gives_identical_trajectories(small, dynamics):
     a = Simulation(small, dynamics=dynamics).run()
