@@ -234,6 +234,24 @@ def test_disc_points_on_the_region_boundary_are_decided_as_the_reference_decides
     _assert_same_step(params, state, obs)
 
 
+@pytest.mark.parametrize("range_mode", ["adaptive", "fixed"])
+def test_a_crowd_that_outgrows_the_neighbour_lists_steps_as_the_reference(range_mode):
+    # pass 1 keeps each robot's neighbours in lists of room 16 N + 64; 60 robots within 1.5 m of
+    # one another all sense all (3,540 entries): the step grows the lists and takes pass 1 again
+    params = ctl.ControllerParams(range_mode=range_mode)
+    rng = np.random.default_rng(4)
+    n = 60
+    p = rng.uniform(-0.5, 0.5, (n, 2))
+    v = rng.normal(0.0, 0.5, (n, 2))
+    obs = ctl.Observation(p, v, np.zeros(2), np.zeros(2), regions.circle(4.0), np.ones(n, bool))
+    state = ctl.ControllerState(ctl.initial_state(params, n).weights, np.full(n, 1.9))
+    out = _assert_same_step(params, state, obs)
+    assert np.all(out.degree == n - 1) and len(out.pairs[0]) == n * (n - 1) // 2
+    assert n * (n - 1) > 16 * n + 64  # more than the lists' first room
+    nb, tr = len(params.rbf_neighbor_levels), len(params.rbf_tracking_levels)
+    assert len(compiled._workspace(n, 1, max(nb, tr), nb * nb * tr * tr).sensed) >= n * (n - 1)  # grown
+
+
 def test_boundary_images_at_the_edge_of_a_robots_range_push_as_the_reference_pushes():
     # a robot's mirror image pushes when boundary_image_factor * gap <= d_i; the compiled step
     # rules most robots out from squared levels first, with a slack: put images a hair (1e-13 of
