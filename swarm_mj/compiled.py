@@ -13,9 +13,9 @@ Per control step, for the robots that are active (eq. numbers of Lan et al. 2018
    -k_q grad Psi_i over the robots it senses (eq. 9-12; with each robot's own range d_i and APF
    constant c_i in ``"adaptive"`` range mode), its boundary images, the inert bodies it sees, and,
    with ``apf_mode="velocity"``, the offset v_ic (with outside-yields) and the velocity it shares
-   with its neighbours, v_i - v_is - v_ic.
-2. Pass 2, per robot i: e_iv (eq. 13) over the robots it senses, e_ivr (eq. 14), e_is (eq. 15),
-   u_i (eq. 20), and the network fused with the adaptive law: the Gaussian basis phi(mu_i)
+   with its neighbours, v_i - v_is - v_ic. The robots each robot senses, and the pairs, are kept.
+2. Pass 2, per robot i: e_iv (eq. 13) over the robots it senses (pass 1's lists), e_ivr (eq. 14),
+   e_is (eq. 15), u_i (eq. 20), and the network fused with the adaptive law: the Gaussian basis phi(mu_i)
    (eq. 19, a product of one exponential per axis of the centre grid), f_hat = Phi_i^T phi and
    one explicit-Euler step of eq. (21), each weight read and written once.
 3. In ``"adaptive"`` range mode, the range rule: the density count within the sensing horizon
@@ -23,7 +23,8 @@ Per control step, for the robots that are active (eq. numbers of Lan et al. 2018
    ``DENSITY_TOLERANCE``), then the first-order filter on d_i.
 
 Neighbours are found through a uniform cell grid (a counting sort of the robots into cells at
-least one search radius wide), so a step is O(N k) for k neighbours per robot.
+least one search radius wide), so a step is O(N k) for k neighbours per robot. The whole step is
+one compiled call (:func:`_step_kernel`); :func:`warm_up` loads it before a run's step loop.
 
 Every mode combination of ``ControllerParams`` is compiled; :func:`step` falls back to
 :func:`swarm_mj.controller.step` only for weights that are not float64 (nothing in the package
@@ -231,9 +232,34 @@ def _cell_span(x: float, y: float, geom: FloatArray) -> tuple[int, int, int, int
 
 
 @njit(**_JIT)
+def _image_beyond_reach(fp: FloatArray, sh: FloatArray, g: int, x: float, y: float, d_i: float) -> bool:
+    """Whether a robot at rel = (x, y) in a region without a hole surely senses no mirror image:
+    it is outside (gap <= 0), or its image lies beyond d_i (boundary_image_factor gap > d_i).
+
+    From the squared level and sqrt instead of the two hypots that decide exactly: the slack,
+    1e-9 of the distances involved, is far wider than the two forms' rounding apart (about 1e-15
+    of them), so a robot this says yes to gets no push from :func:`_image_push` either; near the
+    centre (level below 1e-10) the exact path decides.
+    """
+    qx, qy = _frame(sh, g, x, y)
+    u, w = qx * sh[g, IA], qy * sh[g, IB]
+    rho2 = u * u + w * w
+    if rho2 >= 1.0 + 1e-9:
+        return True
+    if not rho2 >= 1e-20:  # (NaN included)
+        return False
+    rho = np.sqrt(rho2)
+    span = np.sqrt(x * x + y * y) / rho  # dist / rho_out, m
+    reach = fp[IMAGE_FACTOR] * ((1.0 - rho) * span)  # to the image, m
+    return reach > d_i + 1e-9 * (d_i + fp[IMAGE_FACTOR] * span)
+
+
+@njit(**_JIT)
 def _image_push(fp: FloatArray, sh: FloatArray, g: int, x: float, y: float, d_i: float,
                 c_i: float) -> tuple[float, float]:
     """controller.boundary_image_push for one robot at rel = (x, y): its mirror images' APF push."""
+    if sh[g, SHOLE] == 0.0 and _image_beyond_reach(fp, sh, g, x, y, d_i):
+        return 0.0, 0.0  # (what the loop below leaves for it, without its two hypots)
     _, gx0, gy0, _, gx1, gy1 = _region_gradient(sh, g, x, y, sh[g, U_OUT], sh[g, U_IN])
     rho_out, rho_in = _levels(sh, g, x, y)
     dist = np.hypot(x, y)
@@ -261,8 +287,15 @@ def _image_push(fp: FloatArray, sh: FloatArray, g: int, x: float, y: float, d_i:
 def _pass1(fp: FloatArray, ip: IntArray, pa: FloatArray, na: int, grp: IntArray, shapes: FloatArray,
            refs: FloatArray, ra: FloatArray, obst: FloatArray, geom: FloatArray, cs: IntArray,
            order: IntArray, geom_o: FloatArray, cs_o: IntArray, order_o: IntArray, shape: FloatArray,
-           apf: FloatArray, vic: FloatArray, ca: FloatArray) -> int:
-    """Shape term, APF and velocity offset of each active robot; returns the number of pairs."""
+           apf: FloatArray, vic: FloatArray, ca: FloatArray, idx: IntArray, sensed_start: IntArray,
+           sensed: IntArray, pairs: IntArray) -> int:
+    """Shape term, APF and velocity offset of each active robot; returns the number of pairs, or -1
+    when ``sensed`` or ``pairs`` is too short for them.
+
+    The neighbour search is made here once: the robots that robot a senses go to
+    ``sensed[sensed_start[a]:sensed_start[a + 1]]`` (active indices, in the order of the cell
+    scan, which pass 2 sums in) and the pairs to ``pairs`` (2, P) (robot indices, i < j).
+    """
     adaptive = ip[ADAPTIVE] != 0
     shape_velocity = ip[SHAPE_VELOCITY] != 0
     d_fixed = fp[DET_RANGE]
@@ -279,7 +312,10 @@ def _pass1(fp: FloatArray, ip: IntArray, pa: FloatArray, na: int, grp: IntArray,
     md2 = fp[MIN_DISTANCE] ** 2.0
     kq2 = 2.0 * fp[K_Q]
     n_pairs = 0
+    n_sensed = 0
+    cap_sensed, cap_pairs = len(sensed), pairs.shape[1]
     for a in range(na):
+        sensed_start[a] = n_sensed
         g = grp[a]
         sh = shapes  # rows indexed sh[g, column]: slicing out a row per robot costs an incref
         x, y = pa[a, 0], pa[a, 1]
@@ -300,32 +336,37 @@ def _pass1(fp: FloatArray, ip: IntArray, pa: FloatArray, na: int, grp: IntArray,
         ux = uy = 0.0
         cx_lo, cx_hi, cy_lo, cy_hi = _cell_span(x, y, geom)
         ny = int(geom[4])
+        # the cells cy_lo..cy_hi of a column are one run of order, scanned in the same order
         for cx in range(cx_lo, cx_hi + 1):
-            for c in range(cx * ny + cy_lo, cx * ny + cy_hi + 1):
-                for s in range(cs[c], cs[c + 1]):
-                    b = order[s]
-                    if b == a:
+            for s in range(cs[cx * ny + cy_lo], cs[cx * ny + cy_hi + 1]):
+                b = order[s]
+                if b == a:
+                    continue
+                dx, dy = x - pa[b, 0], y - pa[b, 1]
+                dist2 = dx * dx + dy * dy
+                if adaptive:
+                    if dist2 > dmax2:
                         continue
-                    dx, dy = x - pa[b, 0], y - pa[b, 1]
-                    dist2 = dx * dx + dy * dy
-                    if adaptive:
-                        if dist2 > dmax2:
-                            continue
-                        dist = np.sqrt(dist2)
-                        a_senses = dist <= d_a
-                        if b > a and (a_senses or dist <= ra[b]):
-                            n_pairs += 1
-                    else:
-                        a_senses = dist2 <= dmax2
-                        if a_senses and b > a:
-                            n_pairs += 1
-                    if a_senses:
-                        r2 = max(dist2, md2)
-                        mag = kq2 * c_a / (r2 * r2)
-                        if fp[APF_TAPER] > 0.0:
-                            mag = mag * _taper(fp, np.sqrt(r2), d_a)
-                        ux += mag * dx
-                        uy += mag * dy
+                    dist = np.sqrt(dist2)
+                    a_senses = dist <= d_a
+                    pair = b > a and (a_senses or dist <= ra[b])
+                else:
+                    a_senses = dist2 <= dmax2
+                    pair = a_senses and b > a
+                if pair:
+                    if n_pairs < cap_pairs:
+                        pairs[0, n_pairs], pairs[1, n_pairs] = idx[a], idx[b]
+                    n_pairs += 1
+                if a_senses:
+                    if n_sensed < cap_sensed:
+                        sensed[n_sensed] = b
+                    n_sensed += 1
+                    r2 = max(dist2, md2)
+                    mag = kq2 * c_a / (r2 * r2)
+                    if fp[APF_TAPER] > 0.0:
+                        mag = mag * _taper(fp, np.sqrt(r2), d_a)
+                    ux += mag * dx
+                    uy += mag * dy
         if adaptive and ip[IMAGES] != 0:
             px, py = _image_push(fp, sh, g, relx, rely, d_a, c_a)
             ux += px
@@ -337,16 +378,15 @@ def _pass1(fp: FloatArray, ip: IntArray, pa: FloatArray, na: int, grp: IntArray,
             cx_lo, cx_hi, cy_lo, cy_hi = _cell_span(x, y, geom_o)
             nyo = int(geom_o[4])
             for cx in range(cx_lo, cx_hi + 1):
-                for c in range(cx * nyo + cy_lo, cx * nyo + cy_hi + 1):
-                    for s in range(cs_o[c], cs_o[c + 1]):
-                        b = order_o[s]
-                        dx, dy = x - obst[b, 0], y - obst[b, 1]
-                        dist2 = dx * dx + dy * dy
-                        if dist2 <= r_o2:
-                            r2 = max(dist2, md2)
-                            mag = kq2 * fp[APF_C] / (r2 * r2)
-                            ox += mag * dx
-                            oy += mag * dy
+                for s in range(cs_o[cx * nyo + cy_lo], cs_o[cx * nyo + cy_hi + 1]):
+                    b = order_o[s]
+                    dx, dy = x - obst[b, 0], y - obst[b, 1]
+                    dist2 = dx * dx + dy * dy
+                    if dist2 <= r_o2:
+                        r2 = max(dist2, md2)
+                        mag = kq2 * fp[APF_C] / (r2 * r2)
+                        ox += mag * dx
+                        oy += mag * dy
             ox, oy = _bounded(ox, oy, fp[APF_ACCEL_MAX])
         if ip[APF_VELOCITY] != 0:
             # controller.apf_velocity_offset: v_ic, then the APF leaves u (only the bodies push)
@@ -370,6 +410,9 @@ def _pass1(fp: FloatArray, ip: IntArray, pa: FloatArray, na: int, grp: IntArray,
             if adaptive:
                 ux, uy = _bounded(ux, uy, fp[APF_ACCEL_MAX])
         apf[a, 0], apf[a, 1] = ux, uy
+    sensed_start[na] = n_sensed
+    if n_sensed > cap_sensed or n_pairs > cap_pairs:
+        return -1
     return n_pairs
 
 
@@ -486,15 +529,16 @@ def _deferred_update(weights: FloatArray, idx: IntArray, na: int, saved: FloatAr
 
 
 @njit(**_JIT)
-def _pass2(fp: FloatArray, ip: IntArray, pa: FloatArray, va: FloatArray, idx: IntArray, na: int,
-           grp: IntArray, vrefs: FloatArray, ra: FloatArray, geom: FloatArray, cs: IntArray,
-           order: IntArray, shape: FloatArray, apf: FloatArray, vic: FloatArray, wv: FloatArray,
+def _pass2(fp: FloatArray, ip: IntArray, va: FloatArray, idx: IntArray, na: int,
+           grp: IntArray, vrefs: FloatArray, sensed_start: IntArray, sensed: IntArray,
+           shape: FloatArray, apf: FloatArray, vic: FloatArray, wv: FloatArray,
            lev_nb: FloatArray, lev_tr: FloatArray, factors: FloatArray, phi: FloatArray,
            weights: FloatArray, dt: float, u_out: FloatArray,
            es_out: FloatArray, fh_out: FloatArray, deg_out: FloatArray, norm_out: FloatArray,
-           pair_i: IntArray, pair_j: IntArray, defer: bool, saved: FloatArray,
-           norm_prev: FloatArray) -> None:
+           defer: bool, saved: FloatArray, norm_prev: FloatArray) -> None:
     """e_iv, e_ivr, e_is (eq. 13-15), u (eq. 20) and the network with eq. (21), robot by robot.
+
+    Over the robots that pass 1 found each robot senses (``sensed``), in its order.
 
     ``weights`` are updated in place. With ``defer`` they are only read (f_hat needs the weights
     before the step): each robot's errors and drive go to ``saved`` for :func:`_deferred_update`,
@@ -502,16 +546,8 @@ def _pass2(fp: FloatArray, ip: IntArray, pa: FloatArray, va: FloatArray, idx: In
     ||decay Phi + drive (x) phi||^2 =
     decay^2 ||Phi||^2 + 2 decay drive . (Phi^T phi) + |drive|^2 ||phi||^2.
     """
-    adaptive = ip[ADAPTIVE] != 0
     shape_velocity = ip[SHAPE_VELOCITY] != 0
     apf_velocity = ip[APF_VELOCITY] != 0
-    d_fixed = fp[DET_RANGE]
-    dmax = d_fixed
-    if adaptive:
-        dmax = 0.0
-        for a in range(na):
-            dmax = max(dmax, ra[a])
-    dmax2 = dmax * dmax
     # the velocity each robot shares: v_j - v_jc (- v_js) with the APF as a velocity offset
     for a in range(na):
         wx, wy = va[a, 0], va[a, 1]
@@ -524,39 +560,14 @@ def _pass2(fp: FloatArray, ip: IntArray, pa: FloatArray, va: FloatArray, idx: In
     decay = 1.0 - dtg * fp[K_F]
     nb, nt = len(lev_nb), len(lev_tr)
     w2 = fp[RBF_WIDTH_SQ]
-    n_pairs = 0
     for a in range(na):
-        x, y = pa[a, 0], pa[a, 1]
-        d_a = ra[a] if adaptive else d_fixed
         evx = evy = 0.0
         degree = 0.0
-        cx_lo, cx_hi, cy_lo, cy_hi = _cell_span(x, y, geom)
-        ny = int(geom[4])
-        for cx in range(cx_lo, cx_hi + 1):
-            for c in range(cx * ny + cy_lo, cx * ny + cy_hi + 1):
-                for s in range(cs[c], cs[c + 1]):
-                    b = order[s]
-                    if b == a:
-                        continue
-                    dx, dy = x - pa[b, 0], y - pa[b, 1]
-                    dist2 = dx * dx + dy * dy
-                    if adaptive:
-                        if dist2 > dmax2:
-                            continue
-                        dist = np.sqrt(dist2)
-                        a_senses = dist <= d_a
-                        pair = b > a and (a_senses or dist <= ra[b])
-                    else:
-                        a_senses = dist2 <= dmax2
-                        pair = a_senses and b > a
-                    if pair:
-                        pair_i[n_pairs] = idx[a]
-                        pair_j[n_pairs] = idx[b]
-                        n_pairs += 1
-                    if a_senses:
-                        evx += wv[a, 0] - wv[b, 0]
-                        evy += wv[a, 1] - wv[b, 1]
-                        degree += 1.0
+        for s in range(sensed_start[a], sensed_start[a + 1]):
+            b = sensed[s]
+            evx += wv[a, 0] - wv[b, 0]
+            evy += wv[a, 1] - wv[b, 1]
+            degree += 1.0
         g = grp[a]
         evrx, evry = wv[a, 0] - vrefs[g, 0], wv[a, 1] - vrefs[g, 1]
         if shape_velocity and not apf_velocity:
@@ -753,16 +764,13 @@ def _adaptive_ranges(fp: FloatArray, pa: FloatArray, na: int, grp: IntArray, sha
 
 
 @njit(**_JIT)
-def _law_kernel(fp: FloatArray, ip: IntArray, pos: FloatArray, vel: FloatArray, idx: IntArray,
+def _first_half(fp: FloatArray, ip: IntArray, pos: FloatArray, vel: FloatArray, idx: IntArray,
                 grp: IntArray, shapes: FloatArray, refs: FloatArray, ranges_all: FloatArray,
                 obst: FloatArray, wf: FloatArray, wi: IntArray, geoms: FloatArray, cs: IntArray,
-                cursor: IntArray, cs_o: IntArray, cursor_o: IntArray) -> int:
-    """First half of a step: the active robots into the workspace, the grids, pass 1.
-
-    Returns the number of neighbour pairs, so that the caller allocates them. The kernels return
-    no arrays: boxing one runs Python code (numba unpickles its dtype) where a Ctrl-C would land as
-    a SystemError instead of a KeyboardInterrupt.
-    """
+                cursor: IntArray, cs_o: IntArray, cursor_o: IntArray, sensed_start: IntArray,
+                sensed: IntArray, pairs: IntArray) -> int:
+    """First half of a step: the active robots into the workspace, the grids, pass 1. Returns the
+    number of neighbour pairs (in ``pairs``), or -1 when ``sensed`` or ``pairs`` is too short."""
     na = len(idx)
     pa, va = wf[0], wf[1]
     ra = wf[6, :, 0]
@@ -781,31 +789,60 @@ def _law_kernel(fp: FloatArray, ip: IntArray, pos: FloatArray, vel: FloatArray, 
     if len(obst):
         _grid_build(obst, len(obst), fp[OBSTACLE_RANGE], cs_o, cursor_o, wi[1], geoms[1])
     return _pass1(fp, ip, pa, na, grp, shapes, refs, ra, obst, geoms[0], cs, wi[0], geoms[1], cs_o,
-                  wi[1], wf[2], wf[3], wf[4], wf[6, :, 1])
+                  wi[1], wf[2], wf[3], wf[4], wf[6, :, 1], idx, sensed_start, sensed, pairs)
 
 
 @njit(**_JIT)
-def _network_kernel(fp: FloatArray, ip: IntArray, idx: IntArray, grp: IntArray, shapes: FloatArray,
+def _second_half(fp: FloatArray, ip: IntArray, idx: IntArray, grp: IntArray, shapes: FloatArray,
                     refs: FloatArray, vrefs: FloatArray, hdisc: FloatArray, tol: float, lev_nb: FloatArray,
                     lev_tr: FloatArray, weights: FloatArray, dt: float,
                     wf: FloatArray, wi: IntArray, geoms: FloatArray, cs: IntArray, cursor: IntArray,
                     factors: FloatArray, phi: FloatArray, sorted_xy: FloatArray, in_region: IntArray,
-                    defer: bool,
+                    defer: bool, sensed_start: IntArray, sensed: IntArray,
                     saved: FloatArray, norm_prev: FloatArray, u: FloatArray, e_s: FloatArray,
-                    f_hat: FloatArray, degree: FloatArray, norm: FloatArray, pair_i: IntArray,
-                    pair_j: IntArray, out_ranges: FloatArray, new_ranges: FloatArray) -> None:
+                    f_hat: FloatArray, degree: FloatArray, norm: FloatArray,
+                    out_ranges: FloatArray, new_ranges: FloatArray) -> None:
     """Second half: pass 2 (errors, law, network and eq. 21) and the adaptive range rule, into the
     caller's arrays (u, e_s, f_hat, degree, norm, out_ranges zeroed; new_ranges the old ranges)."""
     na = len(idx)
     pa, ra = wf[0], wf[6, :, 0]
-    _pass2(fp, ip, pa, wf[1], idx, na, grp, vrefs, ra, geoms[0], cs, wi[0], wf[2], wf[3], wf[4], wf[5],
-           lev_nb, lev_tr, factors, phi, weights, dt, u, e_s, f_hat, degree, norm, pair_i,
-           pair_j, defer, saved, norm_prev)
+    _pass2(fp, ip, wf[1], idx, na, grp, vrefs, sensed_start, sensed, wf[2], wf[3], wf[4], wf[5],
+           lev_nb, lev_tr, factors, phi, weights, dt, u, e_s, f_hat, degree, norm, defer, saved,
+           norm_prev)
     for a in range(na):
         out_ranges[idx[a]] = ra[a]
     if ip[ADAPTIVE] != 0 and na:
         _adaptive_ranges(fp, pa, na, grp, shapes, refs, ra, hdisc, tol, dt, geoms[2], cs, cursor,
                          wi[0], sorted_xy, in_region, idx, new_ranges)
+
+
+@njit(**_JIT)
+def _step_kernel(fp: FloatArray, ip: IntArray, pos: FloatArray, vel: FloatArray, idx: IntArray,
+                 grp: IntArray, shapes: FloatArray, refs: FloatArray, vrefs: FloatArray,
+                 ranges_all: FloatArray, obst: FloatArray, hdisc: FloatArray, tol: float,
+                 lev_nb: FloatArray, lev_tr: FloatArray, weights: FloatArray, dt: float, defer: bool,
+                 u: FloatArray, e_s: FloatArray, f_hat: FloatArray, degree: FloatArray,
+                 norm: FloatArray, out_ranges: FloatArray, new_ranges: FloatArray, wf: FloatArray,
+                 wi: IntArray, geoms: FloatArray, cs: IntArray, cursor: IntArray, cs_o: IntArray,
+                 cursor_o: IntArray, factors: FloatArray, phi: FloatArray, sorted_xy: FloatArray,
+                 in_region: IntArray, sensed_start: IntArray, sensed: IntArray, pairs: IntArray,
+                 saved: FloatArray, norm_prev: FloatArray) -> int:
+    """A whole step in one call (each call from Python costs about 60 ns per array argument):
+    :func:`_first_half`, then :func:`_second_half`; the workspace's arrays last, as
+    :attr:`_Workspace.scratch` holds them. Returns the number of pairs, or -1 when the
+    neighbour lists are too short: nothing but pass 1's scratch has then been written (the weights
+    not yet updated), and the caller grows the lists and calls again.
+
+    The kernels return no arrays: boxing one runs Python code (numba unpickles its dtype) where a
+    Ctrl-C would land as a SystemError instead of a KeyboardInterrupt.
+    """
+    n_pairs = _first_half(fp, ip, pos, vel, idx, grp, shapes, refs, ranges_all, obst, wf, wi, geoms, cs,
+                          cursor, cs_o, cursor_o, sensed_start, sensed, pairs)
+    if n_pairs >= 0:
+        _second_half(fp, ip, idx, grp, shapes, refs, vrefs, hdisc, tol, lev_nb, lev_tr, weights, dt, wf, wi,
+                     geoms, cs, cursor, factors, phi, sorted_xy, in_region, defer, sensed_start, sensed,
+                     saved, norm_prev, u, e_s, f_hat, degree, norm, out_ranges, new_ranges)
+    return n_pairs
 
 
 # --- Python side: packing, workspace, the public step ----------------------------------------------------
@@ -887,6 +924,7 @@ class _Workspace:
         self.cursor = np.zeros(cap, dtype=np.int64)
         self.cs_o = np.zeros(cap + 1, dtype=np.int64)
         self.cursor_o = np.zeros(cap, dtype=np.int64)
+        self.sensed_start = np.zeros(n + 1, dtype=np.int64)  # pass 1's neighbour lists, for pass 2
         self.factors = np.zeros((4, n_factors))
         self.phi = np.zeros(n_centres)
         self.sorted_xy = np.zeros((2, n))  # positions in the order of the horizon's cells
@@ -900,6 +938,17 @@ class _Workspace:
         self.norm_of: FloatArray | None = None  # the weights norm_prev is of
         self.factors_bg = np.zeros((4, n_factors))
         self.phi_bg = np.zeros(n_centres)
+        self.grow_lists(16 * n + 64)
+
+
+    def grow_lists(self, capacity: int) -> None:
+        """Room for ``capacity`` sensed neighbours and as many pairs."""
+        self.sensed = np.zeros(capacity, dtype=np.int64)
+        self.pairs = np.zeros((2, capacity), dtype=np.int64)
+        # _step_kernel's last arguments, in its order (one tuple: 16 attribute reads less a step)
+        self.scratch = (self.wf, self.wi, self.geoms, self.cs, self.cursor, self.cs_o, self.cursor_o,
+                        self.factors, self.phi, self.sorted_xy, self.in_region, self.sensed_start,
+                        self.sensed, self.pairs, self.saved, self.norm_prev)
 
 
 @functools.lru_cache(maxsize=4)
@@ -1005,16 +1054,17 @@ def _step(params: ctl.ControllerParams, state: ctl.ControllerState, obs: ctl.Obs
     # The kernels update the weights in place (see _update): the pure step updates a copy, in
     # the same memory layout, so that the same compiled loops (and sums) serve both.
     new_weights = weights if (not params.network or in_place) else weights.copy(order="K")
-    n_pairs = _law_kernel(fp, ip, pos, vel, idx, grp, shapes, refs, ranges_all, obst, ws.wf, ws.wi,
-                          ws.geoms, ws.cs, ws.cursor, ws.cs_o, ws.cursor_o)
     u, e_s, f_hat = np.zeros((3, n, 2))  # the (N, 2) outputs in one allocation, the (N,) in another
     degree, norm, out_ranges = np.zeros((3, n))
-    pair_i, pair_j = np.empty(n_pairs, dtype=np.int64), np.empty(n_pairs, dtype=np.int64)
     new_ranges = ranges_all.copy()
-    _network_kernel(fp, ip, idx, grp, shapes, refs, vrefs, hdisc, ctl.DENSITY_TOLERANCE, lev_nb, lev_tr,
-                    new_weights, float(dt), ws.wf, ws.wi, ws.geoms, ws.cs, ws.cursor, ws.factors,
-                    ws.phi, ws.sorted_xy, ws.in_region, defer, ws.saved, ws.norm_prev, u, e_s, f_hat,
-                    degree, norm, pair_i, pair_j, out_ranges, new_ranges)
+    while True:
+        n_pairs = _step_kernel(fp, ip, pos, vel, idx, grp, shapes, refs, vrefs, ranges_all, obst, hdisc,
+                               ctl.DENSITY_TOLERANCE, lev_nb, lev_tr, new_weights, float(dt), defer, u, e_s,
+                               f_hat, degree, norm, out_ranges, new_ranges, *ws.scratch)
+        if n_pairs >= 0:
+            break
+        ws.grow_lists(2 * len(ws.sensed))  # nothing was written but pass 1's scratch: called again
+    pairs = ws.pairs[:, :n_pairs].copy()  # the step's own, one allocation
     if defer:
         ws.norm_prev[idx] = norm[idx]
         decay = 1.0 - float(dt) * params.gamma * params.k_F
@@ -1026,9 +1076,9 @@ def _step(params: ctl.ControllerParams, state: ctl.ControllerState, obs: ctl.Obs
         all_weights = state.weights  # written through the transposed view
     else:
         all_weights = new_weights.transpose(0, 2, 1)
-    output = ctl.ControlOutput(u=u, e_s=e_s, f_hat=f_hat, degree=degree, pairs=(pair_i, pair_j),
-                               ranges=out_ranges, weight_norm_sq=norm)
-    return output, ctl.ControllerState(weights=all_weights, ranges=new_ranges)
+    # positional, in the fields' order (keywords cost 0.3 us a step more)
+    output = ctl.ControlOutput(u, e_s, f_hat, degree, (pairs[0], pairs[1]), out_ranges, norm)
+    return output, ctl.ControllerState(all_weights, new_ranges)
 
 
 class _Pending:
@@ -1084,4 +1134,30 @@ def wait() -> None:
     _DEFERRED.wait()
 
 
+def warm_up(params: ctl.ControllerParams, deferred: bool = False) -> None:
+    """Load (in a process's first call; the first time ever, compile) the step's kernels for the
+    argument types the step loop passes, so that neither a run's first control step nor its CPU
+    time includes it (about 30 ms from numba's cache).
+
+    One step of three robots on throwaway weights, its positions, velocities and reference
+    read-only as the loop's :class:`~swarm_mj.control_api.Sensed` views are (numba compiles a
+    read-only array as a type of its own). ``deferred``: :func:`step_deferred`'s kernels too.
+    """
+    p = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])
+    v, ref = np.zeros((3, 2)), np.zeros((1, 2))
+    active = np.ones(3, dtype=bool)
+    for a in (p, v, ref, active):
+        a.flags.writeable = False
+    obs = ctl.Observation(p, v, ref[0], ref[0], regions.circle(5.0), active)
+    state = ctl.initial_state(params, 3)
+    if not compilable(state, obs):
+        return
+    _step(params, state, obs, 0.01, True, False)
+    if deferred and params.network:
+        _step(params, state, obs, 0.01, True, True)
+        _DEFERRED.wait()
+
+
 step_deferred.wait = wait  # type: ignore[attr-defined]  # what the step loop calls after its last step
+step.warm_up = warm_up  # type: ignore[attr-defined]  # what PaperController.reset calls
+step_deferred.warm_up = functools.partial(warm_up, deferred=True)  # type: ignore[attr-defined]

@@ -234,6 +234,88 @@ def test_disc_points_on_the_region_boundary_are_decided_as_the_reference_decides
     _assert_same_step(params, state, obs)
 
 
+@pytest.mark.parametrize("range_mode", ["adaptive", "fixed"])
+def test_a_crowd_that_outgrows_the_neighbour_lists_steps_as_the_reference(range_mode):
+    # pass 1 keeps each robot's neighbours in lists of room 16 N + 64; 60 robots within 1.5 m of
+    # one another all sense all (3,540 entries): the step grows the lists and takes pass 1 again
+    params = ctl.ControllerParams(range_mode=range_mode)
+    rng = np.random.default_rng(4)
+    n = 60
+    p = rng.uniform(-0.5, 0.5, (n, 2))
+    v = rng.normal(0.0, 0.5, (n, 2))
+    obs = ctl.Observation(p, v, np.zeros(2), np.zeros(2), regions.circle(4.0), np.ones(n, bool))
+    state = ctl.ControllerState(ctl.initial_state(params, n).weights, np.full(n, 1.9))
+    out = _assert_same_step(params, state, obs)
+    assert np.all(out.degree == n - 1) and len(out.pairs[0]) == n * (n - 1) // 2
+    assert n * (n - 1) > 16 * n + 64  # more than the lists' first room
+    nb, tr = len(params.rbf_neighbor_levels), len(params.rbf_tracking_levels)
+    assert len(compiled._workspace(n, 1, max(nb, tr), nb * nb * tr * tr).sensed) >= n * (n - 1)  # grown
+
+
+def test_boundary_images_at_the_edge_of_a_robots_range_push_as_the_reference_pushes():
+    # a robot's mirror image pushes when boundary_image_factor * gap <= d_i; the compiled step
+    # rules most robots out from squared levels first, with a slack: put images a hair (1e-13 of
+    # d_i) inside and outside each robot's range, where only the exact test can decide, and robots
+    # far inside and outside the region, which the cheap test rules out
+    params = ctl.ControllerParams()
+    for shape in (regions.Shape(a=9.0, b=6.0, angle=0.6), regions.circle(7.0)):
+        ref = np.array([0.4, -0.2])
+        rng = np.random.default_rng(5)
+        rel = []
+        while len(rel) < 24:  # 2.5 m apart: no robot senses another, each push is the image's own
+            q = rng.uniform(-9.0, 9.0, 2)
+            if all(np.hypot(*(q - o)) > 2.5 for o in rel):
+                rel.append(q)
+        rel = np.array(rel)
+        rho, _ = regions.normalized_level(shape, rel)
+        dist = np.hypot(rel[:, 0], rel[:, 1])
+        reach = params.boundary_image_factor * (1.0 - rho) * dist / rho  # to the image, m
+        edge = (reach > 0.3) & (reach < params.sensing_horizon)
+        assert edge.sum() >= 6 and (~edge).sum() >= 4
+        side = np.where(np.arange(len(rel)) % 2 == 0, 1.0 + 1e-13, 1.0 - 1e-13)
+        ranges = np.where(edge, reach * side, 2.0)
+        p = rel + ref
+        obs = ctl.Observation(p, np.zeros_like(p), ref, np.zeros(2), shape, np.ones(len(p), bool))
+        state = ctl.ControllerState(ctl.initial_state(params, len(p)).weights, ranges)
+        _assert_same_step(params, state, obs)
+
+
+_LOADS_IN_LOOP = """
+import json, sys
+from swarm_mj import compiled
+from swarm_mj.config import load_scenario, scenario_path
+from swarm_mj.sim import Simulation
+kernels = (compiled._step_kernel, compiled._deferred_update)
+found = []
+for step in ("compiled", "deferred"):
+    for name, overrides in json.loads(sys.argv[1]):
+        sim = Simulation(load_scenario(scenario_path(name), overrides), duration=0.06, step=step)
+        before = [len(k.signatures) for k in kernels]
+        status = sim.run().status
+        found.append([name, step, status, [len(k.signatures) - b for k, b in zip(kernels, before)]])
+print(json.dumps(found))
+"""
+
+
+def test_the_step_loop_loads_no_control_kernel_of_its_own():
+    # PaperController.reset warms the kernels up (compiled.warm_up) for the argument types the loop
+    # passes: a kernel loaded (or compiled) inside the loop would count in the run's CPU time. In
+    # a fresh process, where nothing else has loaded them yet
+    import subprocess
+    import sys
+
+    cases = [["narrow_space", {}],
+             ["robot_loss", {"events.0.fail.time": "0.02", "events.0.fail.mode": "inert"}],  # bodies
+             ["merging", {}]]  # several groups
+    done = subprocess.run([sys.executable, "-c", _LOADS_IN_LOOP, json.dumps(cases)], capture_output=True,
+                          text=True, check=True, timeout=300)
+    found = json.loads(done.stdout)
+    assert len(found) == 6
+    for name, step, status, loaded in found:
+        assert status == "completed", (name, step)
+        assert loaded == [0, 0], (name, step)
+
+
 # --- the gradients against finite differences of the potentials -------------------------------------
 
 
