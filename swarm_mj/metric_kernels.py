@@ -439,6 +439,9 @@ def warm_up() -> None:
                np.zeros(1, dtype=np.bool_), np.zeros(len(RESULT_NAMES)))
     any_across(i1, i1, i1)
     nearest_distance(f2, f2, 1.0)
+    grid = np.zeros((1, 2))
+    grid.flags.writeable = False  # coverage's cached grids are read-only: numba types them apart
+    nearest_distance(grid, f2, 1.0)
     kth_nearest(np.arange(16.0).reshape(8, 2), 6)
     disc_shares(regions.Shape(1.0, 1.0), f2, f1 + 0.5, np.zeros((4, 2)))
     _WARM = True

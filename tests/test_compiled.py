@@ -282,10 +282,12 @@ def test_boundary_images_at_the_edge_of_a_robots_range_push_as_the_reference_pus
 
 _LOADS_IN_LOOP = """
 import json, sys
-from swarm_mj import compiled
+from numba.core.dispatcher import Dispatcher
+from swarm_mj import compiled, metric_kernels, plant_kernels
 from swarm_mj.config import load_scenario, scenario_path
 from swarm_mj.sim import Simulation
-kernels = (compiled._step_kernel, compiled._deferred_update)
+kernels = [k for module in (compiled, metric_kernels, plant_kernels) for k in vars(module).values()
+           if isinstance(k, Dispatcher)]
 found = []
 for step in ("compiled", "deferred"):
     for name, overrides in json.loads(sys.argv[1]):
@@ -297,10 +299,11 @@ print(json.dumps(found))
 """
 
 
-def test_the_step_loop_loads_no_control_kernel_of_its_own():
-    # PaperController.reset warms the kernels up (compiled.warm_up) for the argument types the loop
-    # passes: a kernel loaded (or compiled) inside the loop would count in the run's CPU time. In
-    # a fresh process, where nothing else has loaded them yet
+def test_the_step_loop_loads_no_kernel_of_its_own():
+    # PaperController.reset warms the control step's kernels up (compiled.warm_up), Simulation the
+    # plant's and the metrics' (coverage's read-only grids included), for the argument types the
+    # loop passes: a kernel loaded (or compiled) inside the loop would count in the run's CPU time.
+    # Every kernel of the three modules, in a fresh process, where nothing else has loaded them yet
     import subprocess
     import sys
 
@@ -313,7 +316,7 @@ def test_the_step_loop_loads_no_control_kernel_of_its_own():
     assert len(found) == 6
     for name, step, status, loaded in found:
         assert status == "completed", (name, step)
-        assert loaded == [0, 0], (name, step)
+        assert not any(loaded), (name, step, loaded)
 
 
 # --- the gradients against finite differences of the potentials -------------------------------------
