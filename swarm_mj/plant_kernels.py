@@ -84,25 +84,17 @@ def _write_forces(qfrc, qvel, dof, t, mass, f_model, f_c, w_model, w_c, tau, act
 
 
 @njit(cache=True, nogil=True)
-def speeds_within(qvel, limit):  # pragma: no cover - compiled; tested against the reference
-    """True when every velocity component lies in [-limit, limit]; False on NaN (which fails both
-    comparisons). The same test as ``qvel.max() <= limit and -qvel.min() <= limit``."""
-    ok = True
-    for k in range(qvel.shape[0]):  # no early exit: a branch-free and over the array vectorises
-        x = qvel[k]
-        ok &= (x <= limit) & (-x <= limit)
-    return ok
-
-
-@njit(cache=True, nogil=True)
-def norms_within(v, limit):  # pragma: no cover - compiled; tested against the reference
-    """True when every robot's speed ||v_i|| (v: (N, 2), m/s) is at most ``limit``; False on NaN.
-    The step loop's per-control-step test of ``simulation.speed_limit`` (the per-physics-step
-    guard, :func:`speeds_within`, bounds components: it is the cheaper and looser test)."""
+def speeds_within(qvel, dof, limit):  # pragma: no cover - compiled; tested against the reference
+    """True when every robot's speed ||v_i|| (its dofs ``dof`` (N, 2) in ``qvel``, m/s) is at most
+    ``limit``; False on NaN (which fails the comparison). The step loop's guard of
+    ``simulation.speed_limit``, every physics step; the same test as ``np.all(np.hypot(vx, vy) <=
+    limit)`` up to the rounding of the square."""
     ok = True
     limit_sq = limit * limit
-    for i in range(v.shape[0]):
-        ok &= v[i, 0] * v[i, 0] + v[i, 1] * v[i, 1] <= limit_sq
+    for i in range(dof.shape[0]):  # no early exit: a branch-free and over the robots vectorises
+        vx = qvel[dof[i, 0]]
+        vy = qvel[dof[i, 1]]
+        ok &= vx * vx + vy * vy <= limit_sq
     return ok
 
 
@@ -171,8 +163,7 @@ def warm_up() -> None:
     one = np.ones(1)
     _write_forces(np.zeros(2), qvel, dof, 0.0, 1.0, 0, np.zeros(4), 0, one, one,
                   np.ones(1, dtype=bool), np.zeros(1, dtype=bool), one)
-    speeds_within(qvel, 1.0)
-    norms_within(np.zeros((1, 2)), 1.0)
+    speeds_within(qvel, dof, 1.0)
     geom = np.zeros((4, 2), dtype=np.int32)
     efc = np.zeros(4, dtype=np.int32)
     robot = np.zeros(1, dtype=np.int64)

@@ -28,7 +28,7 @@ from swarm_mj.initial import sample_initial_state
 from swarm_mj.metrics import CONTACT_METRICS, MetricSampler
 from swarm_mj.model import ModelIndex, compiled_model, index_model
 from swarm_mj.plant import Plant
-from swarm_mj.plant_kernels import PlantKernel, norms_within, speeds_within, tally_contacts, warm_up
+from swarm_mj.plant_kernels import PlantKernel, speeds_within, tally_contacts, warm_up
 
 FloatArray = NDArray[np.float64]
 Status = Literal["completed", "diverged", "interrupted"]
@@ -395,9 +395,9 @@ class Simulation:
                     # a sample every samples_every control steps, and at the run's last control step
                     keep = control_index % samples_every == 0 or k + self.control_every > n_steps
                     p, v = self.positions(), self.velocities()  # copies (index arrays), kept as samples
-                    # the speeds' norms (components and NaN are guarded every physics step, below),
-                    # MuJoCo's warnings and, at the start, the positions; the message only on a fault
-                    if k == 0 or not norms_within(v, speed_limit) or self._warned():
+                    # MuJoCo's warnings and, at the start, the positions and speeds (the speeds are
+                    # guarded every physics step, below); the message only on a fault
+                    if k == 0 or self._warned():
                         message = self._divergence(t, p, v)
                         if message:
                             status = "diverged"
@@ -466,8 +466,8 @@ class Simulation:
                     break
                 # The guard every physics step, not only every control step: a runaway f_i can go
                 # from 9 to 59,000 m/s in 20 ms, and MuJoCo's broadphase then exhausts its arena.
-                # Components, not norms (one compiled pass, no allocation); NaN fails the comparison.
-                if not speeds_within(qvel, speed_limit):
+                # Every robot's speed (one compiled pass over the dofs, no allocation); NaN fails.
+                if not speeds_within(qvel, dof, speed_limit):
                     status = "diverged"
                     message = self._divergence(t + dt, self.positions(), self.velocities()) or (
                         f"diverged at t={t + dt:.3f} s: a speed beyond simulation.speed_limit "

@@ -91,15 +91,19 @@ def test_failed_robots_get_no_drive_and_inert_ones_their_damping():
                                rtol=1e-12, atol=1e-300)
 
 
-@pytest.mark.parametrize("bad", [None, 5.0, -5.0, 5.0 + 1e-12, np.nan, np.inf, -np.inf])
-def test_the_guard_is_the_component_max_min_check(bad):
+@pytest.mark.parametrize("bad", [None, (3.0, 4.0), (-3.0, -4.0), (3.0, 4.0 + 1e-12), (3.6, 3.6),
+                                 (np.nan, 0.0), (0.0, np.inf), (-np.inf, 0.0)])
+def test_the_guard_bounds_each_robots_speed(bad):
     limit = 5.0
-    qvel = np.random.default_rng(1).uniform(-limit, limit, 200)
+    rng = np.random.default_rng(1)
+    qvel = rng.uniform(-0.7 * limit, 0.7 * limit, 200)  # every norm within 0.99 of the limit
+    dof = rng.permutation(200).reshape(100, 2)  # any layout of the robots' dofs
     if bad is not None:
-        qvel[123] = bad
-    reference = bool(qvel.max() <= limit and -qvel.min() <= limit)
-    assert speeds_within(qvel, limit) is reference
-    assert reference is (bad is None or abs(bad) <= limit)  # NaN and inf fail, exactly 5 passes
+        qvel[dof[61]] = bad
+    reference = bool(np.all(np.hypot(qvel[dof[:, 0]], qvel[dof[:, 1]]) <= limit))
+    assert speeds_within(qvel, dof, limit) is reference
+    # exactly 5 m/s passes; 3.6 on both axes (each within the limit, 5.09 in norm), NaN and inf fail
+    assert reference is (bad is None or bad in [(3.0, 4.0), (-3.0, -4.0)])
 
 
 def test_contact_tally_matches_the_loops_reference_on_robot_and_wall_contacts():

@@ -191,6 +191,25 @@ def test_a_runaway_between_control_steps_stops_at_the_physics_step_that_crosses_
     assert list(result.times) == [0.0]  # what was recorded before is kept
 
 
+def test_the_physics_step_guard_bounds_each_robots_speed_not_its_components(small):
+    # 0.8 of the limit on each axis is 1.13 of it in norm: the guard of the physics step that
+    # makes it ends the run there, not at the next control step (t = 0.31 s)
+    limit = small.simulation.speed_limit
+    sim = Simulation(small, dynamics="ideal", duration=1.0)
+    dof = sim.index.dof[3]
+
+    def probe(m, d):  # before each mj_step
+        if 0.3035 <= d.time < 0.3045:
+            d.qvel[dof] = 0.8 * limit
+
+    sim.step_probe = probe
+    result = sim.run()
+    assert result.status == "diverged" and "robot(s) 3 " in result.message, result.message
+    t = float(result.message.split("t=")[1].split(" s")[0])
+    assert t == pytest.approx(0.306, abs=1e-9)  # the end of the physics step from 0.304 s
+    assert result.times[-1] == pytest.approx(0.30)  # the samples before it are kept
+
+
 def test_a_mujoco_fatal_error_ends_the_run_as_diverged(small, monkeypatch):
     import mujoco
 

@@ -42,7 +42,7 @@ def measure(n: int, settle: float, reps: int) -> str:
         return bool(d.qvel.max() <= limit and -d.qvel.min() <= limit)
 
     def new_guard(t: float) -> bool:
-        return speeds_within(qvel, limit)
+        return speeds_within(qvel, dof, limit)  # norms since issue #13's seventh session
 
     def old_contacts(t: float) -> None:
         if d.ncon:
