@@ -794,14 +794,14 @@ def _first_half(fp: FloatArray, ip: IntArray, pos: FloatArray, vel: FloatArray, 
 
 @njit(**_JIT)
 def _second_half(fp: FloatArray, ip: IntArray, idx: IntArray, grp: IntArray, shapes: FloatArray,
-                    refs: FloatArray, vrefs: FloatArray, hdisc: FloatArray, tol: float, lev_nb: FloatArray,
-                    lev_tr: FloatArray, weights: FloatArray, dt: float,
-                    wf: FloatArray, wi: IntArray, geoms: FloatArray, cs: IntArray, cursor: IntArray,
-                    factors: FloatArray, phi: FloatArray, sorted_xy: FloatArray, in_region: IntArray,
-                    defer: bool, sensed_start: IntArray, sensed: IntArray,
-                    saved: FloatArray, norm_prev: FloatArray, u: FloatArray, e_s: FloatArray,
-                    f_hat: FloatArray, degree: FloatArray, norm: FloatArray,
-                    out_ranges: FloatArray, new_ranges: FloatArray) -> None:
+                 refs: FloatArray, vrefs: FloatArray, hdisc: FloatArray, tol: float, lev_nb: FloatArray,
+                 lev_tr: FloatArray, weights: FloatArray, dt: float,
+                 wf: FloatArray, wi: IntArray, geoms: FloatArray, cs: IntArray, cursor: IntArray,
+                 factors: FloatArray, phi: FloatArray, sorted_xy: FloatArray, in_region: IntArray,
+                 defer: bool, sensed_start: IntArray, sensed: IntArray,
+                 saved: FloatArray, norm_prev: FloatArray, u: FloatArray, e_s: FloatArray,
+                 f_hat: FloatArray, degree: FloatArray, norm: FloatArray,
+                 out_ranges: FloatArray, new_ranges: FloatArray) -> None:
     """Second half: pass 2 (errors, law, network and eq. 21) and the adaptive range rule, into the
     caller's arrays (u, e_s, f_hat, degree, norm, out_ranges zeroed; new_ranges the old ranges)."""
     na = len(idx)
@@ -939,7 +939,6 @@ class _Workspace:
         self.factors_bg = np.zeros((4, n_factors))
         self.phi_bg = np.zeros(n_centres)
         self.grow_lists(16 * n + 64)
-
 
     def grow_lists(self, capacity: int) -> None:
         """Room for ``capacity`` sensed neighbours and as many pairs."""

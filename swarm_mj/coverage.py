@@ -115,14 +115,15 @@ def _boundary_points(shape: regions.Shape, step: float) -> FloatArray:
     return np.concatenate(pts)
 
 
-@functools.lru_cache(maxsize=4)
-def _grid(shape: regions.Region, count: int) -> tuple[FloatArray, float, float]:
-    """Grid points in the region at pitch spacing / GRID_PER_SPACING, the pitch and the spacing
-    (kept: the empty circle and the empty area of one formation use the same grid; read-only; a
-    few only, since a blending region makes a new grid at every evaluation: 3.5 MB each at 10,000
-    robots)."""
+@functools.lru_cache(maxsize=8)
+def _grid(shape: regions.Region, count: int, per_spacing: int = GRID_PER_SPACING
+          ) -> tuple[FloatArray, float, float]:
+    """Grid points in the region at pitch spacing / per_spacing, the pitch and the spacing (kept:
+    the empty circle and the empty area of one formation use the same grid, the cell density its
+    finer one; read-only; a few only, since a blending region makes new grids at every evaluation:
+    3.5 and 14 MB at 10,000 robots)."""
     a = spacing(shape, count)
-    step = a / GRID_PER_SPACING
+    step = a / per_spacing
     pts = regions.grid_points(shape, step)
     pts.flags.writeable = False
     return pts, step, a
@@ -172,14 +173,17 @@ def empty_area(shape: regions.Region, rel: FloatArray) -> float:
     return float(np.mean(nearest_distance(pts, rel, cell=a) > a))  # cells as in largest_empty_circle
 
 
-@functools.lru_cache(maxsize=4)
 def _cell_grid(shape: regions.Region, count: int) -> tuple[FloatArray, float]:
-    """Grid points in the region at pitch spacing / CELL_GRID_PER_SPACING and the area each stands
-    for (the region's area over their number, so that the cells' areas add up to the region's),
-    m^2; read-only."""
-    pts = regions.grid_points(shape, spacing(shape, count) / CELL_GRID_PER_SPACING)
-    pts.flags.writeable = False
+    """:func:`_grid` at CELL_GRID_PER_SPACING and the area each point stands for (the region's area
+    over their number, so that the cells' areas add up to the region's), m^2."""
+    pts = _grid(shape, count, CELL_GRID_PER_SPACING)[0]
     return pts, shape.area / max(len(pts), 1)
+
+
+def _densities(owner: NDArray[np.int64], n: int, cell_area: float) -> FloatArray:
+    """1 / the area of each of n robots' cells from the grid points' owners (-1: none), m^-2; a
+    robot that owns no point reads the density of half a point's area."""
+    return 1.0 / (np.maximum(np.bincount(owner[owner >= 0], minlength=n), 0.5) * cell_area)
 
 
 def cell_density(shape: regions.Region, rel: FloatArray) -> FloatArray:
@@ -200,8 +204,7 @@ def cell_density(shape: regions.Region, rel: FloatArray) -> FloatArray:
         return np.zeros(0)
     pts, cell_area = _cell_grid(shape, n)
     owner = nearest_site(pts, rel, cell=spacing(shape, n))  # cells as in largest_empty_circle
-    counts = np.bincount(owner[owner >= 0], minlength=n)
-    return 1.0 / (np.maximum(counts, 0.5) * cell_area)
+    return _densities(owner, n, cell_area)
 
 
 def cell_density_reference(shape: regions.Region, rel: FloatArray) -> FloatArray:
@@ -211,7 +214,7 @@ def cell_density_reference(shape: regions.Region, rel: FloatArray) -> FloatArray
     for s in range(0, len(pts), 4096):
         d = pts[s:s + 4096, None, :] - rel[None, :, :]
         owner[s:s + 4096] = np.argmin(d[..., 0] ** 2 + d[..., 1] ** 2, axis=1)
-    return 1.0 / (np.maximum(np.bincount(owner, minlength=len(rel)), 0.5) * cell_area)
+    return _densities(owner, len(rel), cell_area)
 
 
 def cell_density_ratio(rho: FloatArray, members: NDArray[np.bool_]) -> float:

@@ -297,8 +297,9 @@ def _nearest_within(points: FloatArray, sites: FloatArray, cell: float, cap: Flo
             if lo_x <= 0 and hi_x >= nx - 1 and lo_y <= 0 and hi_y >= ny - 1:
                 break  # the whole grid seen
             k += 1
-        out[q] = min(np.sqrt(best), limit)
-        owner[q] = who if np.sqrt(best) <= limit else -1
+        d = np.sqrt(best)
+        out[q] = min(d, limit)
+        owner[q] = who if d <= limit else -1
 
 
 def _nearest(points: FloatArray, sites: FloatArray, cell: float,
