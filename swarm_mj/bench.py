@@ -80,11 +80,16 @@ def scaled_scenario(n: int, seconds: float, packed: bool = False,
     paper's cubic f_i outgrows the actuators (with it, 1,000 robots ran away at t = 1.16 s). The
     loop's work is the same: the network still runs and learns what the robots meet. Run as a
     scenario of its own, the robots start PACKED_SEPARATION apart at up to PACKED_SPEED in a square
-    of side 0.6 sqrt(N) m.
+    of side 0.6 sqrt(N) m. Its law yields at every distance (``apf_yield_clearance = 0``): the
+    robots just outside the circle then press the crowd together as the bench needs; with the
+    default clearance they keep their push and the crowd relaxes out of contact (43 and 280
+    contacts per step at 100 and 1,000 robots after 1 s, against 103 and 1,100). The step's
+    arithmetic, and so its cost, is the same either way.
     """
     k = float(np.sqrt(n / BASE_ROBOTS))
     robots = RobotsConfig(count=n)
     plant = PlantConfig()
+    law = controller or ControllerParams()
     if not packed:
         initial = InitialConfig(size=(BASE_AREA * k, BASE_AREA * k))
         radius = BASE_RADIUS * k
@@ -93,13 +98,14 @@ def scaled_scenario(n: int, seconds: float, packed: bool = False,
                                 speed_max=PACKED_SPEED)
         radius = float(np.sqrt(np.sqrt(3.0) / 2.0 * (2.0 * robots.radius) ** 2 * n / np.pi))
         plant = PlantConfig(dynamics=ModelChoice(model="none"))
+        law = dataclasses.replace(law, apf_yield_clearance=0.0)
     return Scenario(
         name=f"bench_{n}{'_packed' if packed else ''}",
         robots=robots,
         initial=initial,
         regions=(RegionConfig(shape="circle", radius=radius),),
         simulation=SimulationConfig(duration=seconds),
-        controller=controller or ControllerParams(),
+        controller=law,
         plant=plant,
     )
 

@@ -12,8 +12,8 @@ Per control step, for the robots that are active (eq. numbers of Lan et al. 2018
 1. Pass 1, per robot i: the bounded shape term -k_g grad G_i (eq. 5-7), the APF push
    -k_q grad Psi_i over the robots it senses (eq. 9-12; with each robot's own range d_i and APF
    constant c_i in ``"adaptive"`` range mode), its boundary images, the inert bodies it sees, and,
-   with ``apf_mode="velocity"``, the offset v_ic (with outside-yields) and the velocity it shares
-   with its neighbours, v_i - v_is - v_ic. The robots each robot senses, and the pairs, are kept.
+   with ``apf_mode="velocity"``, the offset v_ic (with outside-yields, weighted by the nearest
+   sensed robot's distance) and the velocity it shares with its neighbours, v_i - v_is - v_ic. The robots each robot senses, and the pairs, are kept.
 2. Pass 2, per robot i: e_iv (eq. 13) over the robots it senses (pass 1's lists), e_ivr (eq. 14),
    e_is (eq. 15), u_i (eq. 20), and the network fused with the adaptive law: the Gaussian basis phi(mu_i)
    (eq. 19, a product of one exponential per axis of the centre grid), f_hat = Phi_i^T phi and
@@ -58,6 +58,7 @@ _JIT = {"cache": True, "nogil": True}
 K_G, K_V, BETA, K_Q, GAMMA, K_F, APF_C, DET_RANGE, RANGE_FACTOR, HORIZON, RANGE_MIN = range(11)
 RANGE_TAU, IMAGE_FACTOR, APF_ACCEL_MAX, OBSTACLE_RANGE, SHAPE_SPEED_MAX, APF_TAPER = range(11, 17)
 APF_SPEED_GAIN, APF_SPEED_MAX, SHAPE_ACCEL_MAX, MIN_DISTANCE, RBF_WIDTH_SQ, PI_H2 = range(17, 23)
+YIELD_CLEARANCE = 23
 # Indices of the packed switches.
 ADAPTIVE, SCALES_WITH_RANGE, IMAGES, YIELDS, SHAPE_VELOCITY, APF_VELOCITY, NETWORK = range(7)
 # Columns of a group's shape row (see _shape_row).
@@ -334,6 +335,7 @@ def _pass1(fp: FloatArray, ip: IntArray, pa: FloatArray, na: int, grp: IntArray,
         d_a = ra[a] if adaptive else d_fixed
         c_a = ca[a] if adaptive else fp[APF_C]
         ux = uy = 0.0
+        nearest2 = np.inf  # squared distance to the nearest robot that a senses, m^2
         cx_lo, cx_hi, cy_lo, cy_hi = _cell_span(x, y, geom)
         ny = int(geom[4])
         # the cells cy_lo..cy_hi of a column are one run of order, scanned in the same order
@@ -361,6 +363,7 @@ def _pass1(fp: FloatArray, ip: IntArray, pa: FloatArray, na: int, grp: IntArray,
                     if n_sensed < cap_sensed:
                         sensed[n_sensed] = b
                     n_sensed += 1
+                    nearest2 = min(nearest2, dist2)
                     r2 = max(dist2, md2)
                     mag = kq2 * c_a / (r2 * r2)
                     if fp[APF_TAPER] > 0.0:
@@ -397,6 +400,9 @@ def _pass1(fp: FloatArray, ip: IntArray, pa: FloatArray, na: int, grp: IntArray,
                 hx, hy = sx / max(s_norm, 1e-12), sy / max(s_norm, 1e-12)
                 if ip[YIELDS] != 0:
                     against = min(vx * hx + vy * hy, 0.0) * (1.0 if s_norm > 1e-9 else 0.0)
+                    c_y = fp[YIELD_CLEARANCE]  # controller.yield_weight
+                    if c_y > 0.0:
+                        against = against * min(max((np.sqrt(nearest2) - c_y) / c_y, 0.0), 1.0)
                     vx, vy = vx - against * hx, vy - against * hy
                 tx, ty = _bounded(sx + vx, sy + vy, fp[SHAPE_SPEED_MAX])
                 vx, vy = tx - sx, ty - sy
@@ -854,7 +860,7 @@ def _packed_params(params: ctl.ControllerParams) -> tuple[FloatArray, IntArray, 
     """Float and switch vectors of ``params``, the basis levels and h times the disc points."""
     p = params
     h = p.sensing_horizon
-    fp = np.zeros(23)
+    fp = np.zeros(24)
     fp[[K_G, K_V, BETA, K_Q, GAMMA, K_F, APF_C, DET_RANGE, RANGE_FACTOR, HORIZON, RANGE_MIN]] = (
         p.k_g, p.k_v, p.beta, p.k_q, p.gamma, p.k_F, p.apf_c, p.detection_range, p.range_factor, h,
         p.range_min)
@@ -864,6 +870,7 @@ def _packed_params(params: ctl.ControllerParams) -> tuple[FloatArray, IntArray, 
     fp[[APF_SPEED_GAIN, APF_SPEED_MAX, SHAPE_ACCEL_MAX, MIN_DISTANCE, RBF_WIDTH_SQ, PI_H2]] = (
         p.apf_speed_gain, p.apf_speed_max, p.shape_accel_max, p.min_distance, p.rbf_width**2,
         np.pi * h * h)
+    fp[YIELD_CLEARANCE] = p.apf_yield_clearance
     ip = np.zeros(7, dtype=np.int64)
     ip[[ADAPTIVE, SCALES_WITH_RANGE, IMAGES, YIELDS, SHAPE_VELOCITY, APF_VELOCITY, NETWORK]] = (
         p.range_mode == "adaptive", p.apf_scales_with_range, p.boundary_images, p.apf_outside_yields,

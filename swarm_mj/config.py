@@ -564,6 +564,7 @@ BOUNDS: dict[type, dict[str, Bound]] = {
         "apf_taper": Bound(0, 1, hi_open=True, allowed="in [0, 1) (a fraction of the detection range)"),
         "apf_speed_gain": Bound(0, 1e6, lo_open=True, unit=" s"),
         "apf_speed_max": Bound(0, 1e6, lo_open=True, unit=" m/s"),
+        "apf_yield_clearance": Bound(0, LENGTH, unit=" m"),
         "boundary_image_factor": Bound(0, 100, lo_open=True),  # image distance / gap (2: the mirror image)
         "shape_accel_max": Bound(0, 1e6, lo_open=True, inf_ok=True, unit=" m/s^2"),
         "min_distance": Bound(1e-6, LENGTH, unit=" m"),

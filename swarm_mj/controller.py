@@ -136,6 +136,12 @@ class ControllerParams:
         apf_outside_yields: Robots outside the region drop the part of their APF offset that
             opposes their shape offset (see :func:`apf_velocity_offset`); False kept narrow_space
             87-94% inside at t = 10 s (README "One law").
+        apf_yield_clearance: c_y, m: a robot outside yields only while its nearest sensed
+            neighbour is far: all of the opposing part beyond 2 c_y, none within c_y, linearly in
+            between. A robot outside that yields comes in at up to ``shape_speed_max`` while the
+            one it meets inside flees at most at ``apf_speed_max`` (less), so without this the gap
+            closed at their difference, 0.5 m/s, until the bodies touched (narrow_space scaled to
+            1,000 robots, the circle's return; README "One law"). 0 yields at every distance.
         apf_accel_max: Bound on |k_q grad Psi_i|, m/s^2: in ``"adaptive"`` mode on the robots',
             images' and obstacles' push together (with c_i growing like d_i^3 the near field would
             otherwise saturate the actuators and hand the robot to the paper's runaway f_i); in
@@ -187,6 +193,7 @@ class ControllerParams:
     boundary_images: bool = True
     boundary_image_factor: float = 1.5
     apf_outside_yields: bool = True
+    apf_yield_clearance: float = 0.4
     apf_accel_max: float = 10.0
     obstacle_range: float = 1.0
     shape_mode: ShapeMode = "velocity"
@@ -306,16 +313,29 @@ def shape_term(params: ControllerParams, shape: regions.Region, rel: FloatArray)
     return bounded(raw, bound)
 
 
+def yield_weight(params: ControllerParams, nearest: FloatArray | None) -> FloatArray | float:
+    """How much of the opposing APF a robot outside drops, from its nearest sensed neighbour's
+    distance (m, inf for none): 1 beyond 2 c_y, 0 within c_y, linear between
+    (c_y = ``apf_yield_clearance``; 1 everywhere when it is 0 or ``nearest`` is None)."""
+    c = params.apf_yield_clearance
+    if c <= 0 or nearest is None:
+        return 1.0
+    return np.clip((nearest - c) / c, 0.0, 1.0)[:, None]
+
+
 def apf_velocity_offset(
-    params: ControllerParams, apf: FloatArray, shape_offset: FloatArray | None
+    params: ControllerParams, apf: FloatArray, shape_offset: FloatArray | None,
+    nearest: FloatArray | None = None,
 ) -> FloatArray:
     """The APF push -k_q grad Psi_i (eq. 12) as a velocity offset v_ic, (N, 2), m/s.
 
     v_ic = sat(T_c sat(-k_q grad Psi_i, apf_accel_max), apf_speed_max): a gradient flow on the
     APF potential with time constant T_c = ``apf_speed_gain`` (s). With the velocity-mode shape
     offset v_is, robots outside the region (v_is != 0) drop the part of v_ic that opposes v_is (the
-    crowd inside must not hold them out) and |v_is + v_ic| <= shape_speed_max, the bound that keeps
-    the paper's f_i (cubic in v) within the actuators on the way in.
+    crowd inside must not hold them out), scaled by :func:`yield_weight` of ``nearest`` (each
+    robot's nearest sensed neighbour, m: a robot about to touch one keeps its push), and
+    |v_is + v_ic| <= shape_speed_max, the bound that keeps the paper's f_i (cubic in v) within the
+    actuators on the way in.
     """
     v_ic = bounded(params.apf_speed_gain * bounded(apf, params.apf_accel_max), params.apf_speed_max)
     if shape_offset is None:
@@ -324,7 +344,7 @@ def apf_velocity_offset(
     s_hat = shape_offset / np.maximum(s_norm, 1e-12)
     if params.apf_outside_yields:
         against = np.minimum(np.einsum("nk,nk->n", v_ic, s_hat), 0.0)[:, None] * (s_norm > 1e-9)
-        v_ic = v_ic - against * s_hat
+        v_ic = v_ic - (against * yield_weight(params, nearest)) * s_hat
     return bounded(shape_offset + v_ic, params.shape_speed_max) - shape_offset
 
 
@@ -620,6 +640,14 @@ def _targets(obs: Observation, idx: IntArray) -> _GroupTargets:
             for g in np.unique(group)]
 
 
+def _nearest(n: int, i: IntArray, dist: FloatArray) -> FloatArray:
+    """Each of n robots' nearest sensed neighbour, m (inf for none), from directed pairs "i senses
+    a robot ``dist`` away"."""
+    nearest = np.full(n, np.inf)
+    np.minimum.at(nearest, i, dist)
+    return nearest
+
+
 def step(
     params: ControllerParams,
     state: ControllerState,
@@ -666,6 +694,8 @@ def step(
         li, lj = neighbor_pairs(p, params.detection_range)
         apf = apf_term(params, p, li, lj)
         out_pairs = (idx[li], idx[lj])
+        nearest = _nearest(len(p), np.concatenate([li, lj]),
+                           np.tile(np.linalg.norm(p[li] - p[lj], axis=1), 2))
 
         def errors(vel: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
             return velocity_errors(params, vel, v_r, li, lj)
@@ -676,6 +706,7 @@ def step(
         mi, mj = dist <= ranges[ui], dist <= ranges[uj]  # i senses j / j senses i
         di = np.concatenate([ui[mi], uj[mj]])  # directed "di senses dj"
         dj = np.concatenate([uj[mi], ui[mj]])
+        nearest = _nearest(len(p), di, np.concatenate([dist[mi], dist[mj]]))
         c = params.apf_c * (ranges / params.detection_range) ** 3 if params.apf_scales_with_range else None
         apf = apf_directed(params, p, di, dj, c=c, ranges=ranges)
         either = mi | mj
@@ -700,7 +731,8 @@ def step(
     if params.apf_mode == "velocity":
         # the APF becomes part of each robot's own formation velocity v_r + v_is + v_ic, and
         # eq. (13)-(14) measure velocities about it (module docstring)
-        v_ic = apf_velocity_offset(params, apf, shape if params.shape_mode == "velocity" else None)
+        v_ic = apf_velocity_offset(params, apf, shape if params.shape_mode == "velocity" else None,
+                                   nearest)
         if params.shape_mode == "velocity":
             # robots share v_j - v_js - v_jc: a robot that moves as its own shape and APF offsets
             # ask has e_is = 0, and the neighbours inside no longer hold back one coming in

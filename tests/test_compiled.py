@@ -12,6 +12,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from chase import chase
 
 from swarm_mj import compiled, regions
 from swarm_mj import controller as ctl
@@ -168,11 +169,33 @@ def test_every_mode_matches_the_reference(groups, inactive, obstacles):
         params = ctl.ControllerParams(range_mode=range_mode, shape_mode=shape_mode, apf_mode=apf_mode,
                                       apf_taper=taper, boundary_images=images, apf_scales_with_range=scales,
                                       apf_outside_yields=yields, objective_scale=scale, network=k % 3 != 0,
-                                      shape_accel_max=(4.0, np.inf)[k % 5 == 0])
+                                      shape_accel_max=(4.0, np.inf)[k % 5 == 0],
+                                      apf_yield_clearance=(0.4, 0.0, 1.5)[k % 7 % 3])
         state = ctl.initial_state(params, len(obs.positions))
         weights = rng.normal(scale=0.2, size=state.weights.shape)
         state = ctl.ControllerState(weights, rng.uniform(0.6, 3.0, len(obs.positions)))
         _assert_same_step(params, state, obs)
+
+
+def test_the_yield_clearance_is_exercised_between_its_two_distances():
+    # the synthetic swarm has robots outside its regions whose nearest sensed neighbour lies in
+    # (c_y, 2 c_y), where the weight is neither 0 nor 1: there the two steps must agree too
+    obs = _synthetic(np.random.default_rng(13))
+    params = ctl.ControllerParams(range_mode="fixed", apf_yield_clearance=1.5, detection_range=3.0)
+    rel = obs.positions - obs.ref_position
+    outside = ~regions.inside(obs.shape, rel, 0.0)
+    d = np.linalg.norm(obs.positions[:, None] - obs.positions[None], axis=2) + np.diag(np.full(24, np.inf))
+    nearest = d.min(axis=1)
+    between = outside & (nearest > 1.5) & (nearest < 3.0)
+    assert between.sum() >= 2
+    _assert_same_step(params, ctl.initial_state(params, 24), obs)
+
+
+@pytest.mark.parametrize("range_mode", ["fixed", "adaptive"])
+def test_a_robot_coming_in_keeps_its_distance_on_either_step(range_mode):
+    params = replace(ctl.ControllerParams(), network=False, range_mode=range_mode)
+    assert chase(params, compiled.step) > 0.6
+    assert abs(chase(params, compiled.step) - chase(params, ctl.step)) < 1e-9
 
 
 @pytest.mark.parametrize("n", [0, 1, 2])

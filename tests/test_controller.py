@@ -6,6 +6,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from chase import chase
 
 from swarm_mj import controller as ctl
 from swarm_mj import regions
@@ -574,6 +575,35 @@ def test_velocity_apf_offset_by_hand():
     v_ic = ctl.apf_velocity_offset(params, np.array([[0.0, 3.0]]), np.array([[1.2, 0.0]]))
     np.testing.assert_allclose(np.linalg.norm(v_ic + [[1.2, 0.0]]), 1.5, rtol=1e-12)
     np.testing.assert_allclose(ctl.apf_velocity_offset(params, apf, None)[0], [0.5, 0.3], rtol=1e-12)
+
+
+def test_a_robot_outside_yields_less_the_closer_its_nearest_neighbour():
+    # yield_weight: 1 beyond 2 c_y, 0 within c_y, linear between; c_y = 0 yields at every distance
+    params = replace(PARAMS, apf_yield_clearance=0.4, apf_speed_gain=0.3, apf_accel_max=10.0,
+                     apf_speed_max=1.0, shape_speed_max=1.5)
+    nearest = np.array([np.inf, 0.8, 0.6, 0.4, 0.1])
+    np.testing.assert_allclose(ctl.yield_weight(params, nearest)[:, 0], [1.0, 1.0, 0.5, 0.0, 0.0])
+    assert ctl.yield_weight(replace(params, apf_yield_clearance=0.0), nearest) == 1.0
+    # a robot outside (v_is = (-0.5, 0)) pushed back at (0.5, 0.3) m/s: it drops all of the
+    # (0.5, 0) against its way in with no neighbour near, half of it at 0.6 m, none at 0.4 m
+    apf = np.tile([5 / 3, 1.0], (5, 1))
+    shape = np.tile([-0.5, 0.0], (5, 1))
+    v_ic = ctl.apf_velocity_offset(params, apf, shape, nearest)
+    np.testing.assert_allclose(v_ic, [[0.0, 0.3], [0.0, 0.3], [0.25, 0.3], [0.5, 0.3], [0.5, 0.3]],
+                               rtol=1e-12, atol=1e-15)
+    # inside (v_is = 0) nothing is yielded whatever the distance
+    inside = ctl.apf_velocity_offset(params, apf, np.zeros((5, 2)), nearest)
+    np.testing.assert_allclose(inside, np.tile([0.5, 0.3], (5, 1)), rtol=1e-12)
+
+
+@pytest.mark.parametrize("range_mode", ["fixed", "adaptive"])
+def test_a_robot_coming_in_does_not_run_into_the_one_ahead(range_mode):
+    # The one outside comes in at up to shape_speed_max (2 m/s), the one ahead flees at most at
+    # apf_speed_max (1.5 m/s): yielding at every distance, the gap closes to 0.25 m, less than the
+    # two bodies' 0.4 m; with the clearance the one outside keeps its push and stays 0.67 m off
+    params = replace(PARAMS, network=False, range_mode=range_mode)
+    assert chase(params, ctl.step) > 0.6
+    assert chase(replace(params, apf_yield_clearance=0.0), ctl.step) < 0.4
 
 
 def test_apf_is_finite_for_coincident_robots_and_the_closest_distance_is_min_distance():
