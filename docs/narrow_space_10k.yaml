@@ -1,12 +1,12 @@
-# NOT SHIPPED (not in scenarios/): issue #13's narrow_space_10k, run to its end, and it fails 4
-# of its 22 checks (README "Narrow space at 10,000 robots"; seed 0, contact, 29 min of CPU with
-# the compiled metrics, 79 min of wall time before them on a loaded machine):
-#   - empty_circle 2.05 and 2.19 spacings at t = 200 and 300 s (the bound 1.8 is narrow_space's,
-#     set on 100 robots; the largest hole among 10,000 robots is an extreme of many more);
-#   - robot_robot_contacts 2 at t = 128.8 s and min_distance 0.388 m at t = 144 s, while the
-#     circle is pressed into the ellipse (t = 110-150 s);
-#   - everything else holds: inside 1.00 / 1.00 / 0.975, mean rho^2 0.53 / 0.45 / 0.57, rim share
-#     0.22 / 0.16 / 0.29, empty area <= 0.0006, no robot in or against a wall.
+# NOT SHIPPED (not in scenarios/): issue #13's narrow_space_10k, run to its end, and it fails 3
+# of its 22 checks (README "Narrow space at 10,000 robots"; seed 0, contact, 19 min of CPU):
+#   - empty_circle 2.17 and 2.15 spacings at t = 200 and 300 s: room the shape changes opened and
+#     the formation has not yet filled (the ellipse's rear tip at t = 200 s, the circle's top and
+#     bottom rim at t = 300 s, a fifth to two fifths of the mean density there);
+#   - mean_sq_radius 0.5802 at t = 300 s (<= 0.58), the same rim;
+#   - everything else holds: inside 1.00 / 1.00 / 0.967, rim share 0.22 / 0.16 / 0.29, empty
+#     area <= 0.0006, no robot in or against a wall, and no two robots touching (min distance
+#     0.473 m after t = 50 s; two pairs touched before the yield clearance of README "One law").
 # It keeps a sample every 0.2 s (simulation.sample_period): every control step of 10,000 robots
 # for 310 s would need 31 GB.
 #
