@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import re
 from pathlib import Path
@@ -80,9 +81,28 @@ def test_shapes_fills_each_compound_shape_at_its_checkpoint():
         assert np.mean(regions.distance(region, rel)[0] <= 0.05 * region.size) >= 0.95
 
 
+def test_narrow_space_1k_is_narrow_space_with_every_length_and_time_times_root_10():
+    """docs/narrow_space_1k.yaml (README "One law"): the shipped scenario at 1,000 robots, the
+    paper's density and speeds, lengths and times to the mm and the ms."""
+    small = load_scenario("narrow_space")
+    big = load_scenario(ROOT / "docs" / "narrow_space_1k.yaml")
+    k = np.sqrt(10.0)
+    assert big.robots == dataclasses.replace(small.robots, count=1000)
+    np.testing.assert_allclose(big.initial.size, np.multiply(small.initial.size, k), atol=1e-3)
+    assert big.reference == small.reference and big.controller == small.controller
+    for a, b in zip(big.regions, small.regions, strict=True):
+        assert a.shape == b.shape
+        np.testing.assert_allclose([a.start, a.blend], np.multiply([b.start, b.blend], k), atol=1e-3)
+        np.testing.assert_allclose(a.radius or a.radii, np.multiply(b.radius or b.radii, k), atol=1e-3)
+    for a, b in zip(big.walls, small.walls, strict=True):
+        np.testing.assert_allclose([*a.center, *a.size], np.multiply([*b.center, *b.size], k), atol=1e-3)
+    assert abs(big.simulation.duration - k * small.simulation.duration) < 1e-3
+    assert len(big.expect) == len(small.expect)
+
+
 @pytest.mark.slow
 def test_narrow_space_10k_starts_within_its_memory_and_keeps_a_sample_every_0_2_s():
-    """The design of docs/narrow_space_10k.yaml (not shipped: its whole 310 s run fails 4 of its 22
+    """The design of docs/narrow_space_10k.yaml (not shipped: its whole 310 s run fails 3 of its 22
     checks, README "Narrow space at 10,000 robots"); its first second here: 10,000 robots step, no
     robot starts inside another or a wall, and the run keeps one sample per 0.2 s (every 20th
     control step), which is what lets it fit in memory."""
