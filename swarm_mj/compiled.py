@@ -13,7 +13,8 @@ Per control step, for the robots that are active (eq. numbers of Lan et al. 2018
    -k_q grad Psi_i over the robots it senses (eq. 9-12; with each robot's own range d_i and APF
    constant c_i in ``"adaptive"`` range mode), its boundary images, the inert bodies it sees, and,
    with ``apf_mode="velocity"``, the offset v_ic (with outside-yields, weighted by the nearest
-   sensed robot's distance) and the velocity it shares with its neighbours, v_i - v_is - v_ic. The robots each robot senses, and the pairs, are kept.
+   sensed robot's distance) and the velocity it shares with its neighbours, v_i - v_is - v_ic.
+   The robots each robot senses, and the pairs, are kept.
 2. Pass 2, per robot i: e_iv (eq. 13) over the robots it senses (pass 1's lists), e_ivr (eq. 14),
    e_is (eq. 15), u_i (eq. 20), and the network fused with the adaptive law: the Gaussian basis phi(mu_i)
    (eq. 19, a product of one exponential per axis of the centre grid), f_hat = Phi_i^T phi and

@@ -45,7 +45,8 @@ robots lining the boundary     0.96-0.98  1.00       3.8-6.8       0.46-0.61
 The metrics' local density is :func:`cell_density` (each robot's Voronoi cell in the region), not
 the kNN density of the first table: 0.98 and 0.99 of N / A on the lattice and the sunflower
 (interior and outer row alike), 1.07-1.16 on uniform random fills (a Poisson cell's median area is
-below its mean), 1.00 on the ring (its cells are wedges: the other metrics see it). The kNN density stays for comparison (``tools/merging_density.py``): it reads the order.
+below its mean), 1.00 on the ring (its cells are wedges: the other metrics see it). The kNN
+density stays for comparison (``tools/merging_density.py``): it reads the order.
 
 The bounds the paper's scenarios check (inside the region >= 0.95, mean rho^2 in [0.42, 0.58],
 rim share <= 0.30, empty circle <= 1.8 spacings, empty area <= 0.05) pass the lattice and the
