@@ -65,6 +65,7 @@ PACKED_AREA = 6.0  # m, side of the packed scenario's sampled start square for 1
 PACKED_SEPARATION = 0.45  # m, that start's minimum separation (robot diameter 0.4 m)
 PACKED_SPEED = 0.5  # m/s per axis, that start's largest speed
 PACKED_SPACING = 0.399  # m, the packed bench's lattice: 1 mm under the robots' diameter, all in contact
+PACKED_YIELD_CLEARANCE = 0.0  # m, the packed law's apf_yield_clearance: the rim keeps the crowd pressed
 
 
 def scaled_scenario(n: int, seconds: float, packed: bool = False,
@@ -80,11 +81,13 @@ def scaled_scenario(n: int, seconds: float, packed: bool = False,
     paper's cubic f_i outgrows the actuators (with it, 1,000 robots ran away at t = 1.16 s). The
     loop's work is the same: the network still runs and learns what the robots meet. Run as a
     scenario of its own, the robots start PACKED_SEPARATION apart at up to PACKED_SPEED in a square
-    of side 0.6 sqrt(N) m. Its law yields at every distance (``apf_yield_clearance = 0``): the
-    robots just outside the circle then press the crowd together as the bench needs; with the
-    default clearance they keep their push and the crowd relaxes out of contact (43 and 280
-    contacts per step at 100 and 1,000 robots after 1 s, against 103 and 1,100). The step's
-    arithmetic, and so its cost, is the same either way.
+    of side 0.6 sqrt(N) m. Without a ``controller`` its law yields at every distance
+    (:data:`PACKED_YIELD_CLEARANCE`): the robots just outside the circle then press the crowd
+    together as the bench needs; with the default clearance they keep their push and the crowd
+    relaxes out of contact (43 and 280 contacts per step at 100 and 1,000 robots after 1 s,
+    against 103 and 1,100). The step's arithmetic, and so its cost, is the same either way. A
+    ``controller`` given is used as it is (``swarm-mj bench --packed --set`` keeps the packed
+    clearance unless ``controller.apf_yield_clearance`` is set).
     """
     k = float(np.sqrt(n / BASE_ROBOTS))
     robots = RobotsConfig(count=n)
@@ -98,7 +101,8 @@ def scaled_scenario(n: int, seconds: float, packed: bool = False,
                                 speed_max=PACKED_SPEED)
         radius = float(np.sqrt(np.sqrt(3.0) / 2.0 * (2.0 * robots.radius) ** 2 * n / np.pi))
         plant = PlantConfig(dynamics=ModelChoice(model="none"))
-        law = dataclasses.replace(law, apf_yield_clearance=0.0)
+        if controller is None:
+            law = dataclasses.replace(law, apf_yield_clearance=PACKED_YIELD_CLEARANCE)
     return Scenario(
         name=f"bench_{n}{'_packed' if packed else ''}",
         robots=robots,

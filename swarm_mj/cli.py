@@ -188,8 +188,9 @@ def _parser() -> argparse.ArgumentParser:
                             "past start-up and the robots' first second)")
     bench.add_argument("--packed", action="store_true",
                        help="a crowd in contact (1 to 2 contacts per robot: a hexagonal lattice 1 mm "
-                            "closer than the robots' diameter, at rest, without the paper's f_i) "
-                            "instead of the spread narrow-space start (no contacts)")
+                            "closer than the robots' diameter, at rest, without the paper's f_i, its "
+                            "robots outside yielding at every distance: controller.apf_yield_clearance "
+                            "0) instead of the spread narrow-space start (no contacts)")
     bench.add_argument("--set", action="append", default=[], metavar="controller.KEY=VALUE",
                        dest="overrides",
                        help="replace one of the law's parameters (repeatable; the controller section's "
@@ -693,6 +694,10 @@ def cmd_bench(args: argparse.Namespace) -> int:
         return EXIT_OK
     _check_outputs(("--out", args.out))
     overrides = _overrides(args.overrides)
+    if args.packed and overrides and "controller.apf_yield_clearance" not in overrides:
+        from swarm_mj.bench import PACKED_YIELD_CLEARANCE  # the packed law's, as without --set
+
+        overrides = {**overrides, "controller.apf_yield_clearance": str(PACKED_YIELD_CLEARANCE)}
     controller = _bench_controller(overrides)
     try:
         doc = run_bench(args.robots, args.seconds, args.repeats, warmup=args.warmup,

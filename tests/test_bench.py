@@ -7,6 +7,7 @@ import numpy as np
 
 from swarm_mj.bench import (
     PACKED_SPACING,
+    PACKED_YIELD_CLEARANCE,
     FloorProbe,
     format_bench,
     packed_start,
@@ -14,6 +15,7 @@ from swarm_mj.bench import (
     scaled_scenario,
     write_bench,
 )
+from swarm_mj.controller import ControllerParams
 from swarm_mj.sim import Simulation
 
 
@@ -71,6 +73,10 @@ def test_the_packed_bench_starts_the_swarm_in_contact_inside_its_circle_and_time
         spacing = 2.0 * sc.robots.radius
         assert math.isclose(math.pi * sc.regions[0].radius ** 2, math.sqrt(3.0) / 2.0 * spacing**2 * n)
         assert sc.plant.dynamics.model == "none" and sc.plant.disturbance.model == "paper"
+        # its robots outside press the crowd, yielding at every distance (a law given is kept)
+        assert sc.controller.apf_yield_clearance == PACKED_YIELD_CLEARANCE == 0.0
+        given = scaled_scenario(n, 1.0, packed=True, controller=ControllerParams())
+        assert given.controller == ControllerParams()
     n = 30
     packed = run_bench([n], seconds=0.1, repeats=1, warmup=0.5, packed=True)["sizes"][0]
     spread = run_bench([n], seconds=0.1, repeats=1, warmup=0.5)["sizes"][0]
@@ -78,6 +84,20 @@ def test_the_packed_bench_starts_the_swarm_in_contact_inside_its_circle_and_time
     assert packed["contacts_per_step"] >= n / 2
     assert spread["contacts_per_step"] == 0.0
     assert packed["status"] == ["completed"]
+
+
+def test_bench_packed_with_set_keeps_the_packed_clearance_unless_it_is_set(monkeypatch, tmp_path):
+    import swarm_mj.bench as bench
+    from swarm_mj.cli import main
+
+    seen = []
+    monkeypatch.setattr(bench, "run_bench", lambda *a, controller, **k: seen.append(controller) or
+                        run_bench([6], seconds=0.02, repeats=1, warmup=0.02, controller=controller))
+    cases = (([], PACKED_YIELD_CLEARANCE), (["--set", "controller.apf_yield_clearance=0.4"], 0.4))
+    for extra, clearance in cases:
+        assert main(["bench", "--packed", "--robots", "6", "--out", str(tmp_path / "b.json"),
+                     "--set", "controller.rbf_width=9", *extra]) == 0
+        assert seen[-1].rbf_width == 9.0 and seen[-1].apf_yield_clearance == clearance
 
 
 def test_a_bench_run_that_stops_before_its_window_is_one_line_and_exit_1(monkeypatch, capsys, tmp_path):
