@@ -79,6 +79,7 @@ NON_NEGATIVE = {
     "size", "speed_max", "min_separation", "radii", "inner", "outer", "blend", "start", "time",
     "fraction", "damping", "detection_range", "rbf_width", "k_v", "k_g", "beta", "k_q", "gamma", "k_F",
     "apf_c", "sensing_horizon", "range_min", "obstacle_range", "apf_speed_max", "shape_speed_max",
+    "apf_yield_clearance",
     "figure_times", "color", "friction", "seed",
 }
 

@@ -45,6 +45,7 @@ wall_zero_size.yaml: '{path}:7: walls[0].size: [0.0, 2.0] must be > 0'
 wrong_type_count.yaml: '{path}:1: robots.count: ''six'' is not an integer'
 zero_robots.yaml: '{path}:1: robots.count: 0 must be a positive finite number'
 apf_speed_max_negative.yaml: '{path}:4: controller.apf_speed_max: -1.0 must be a positive finite number'
+apf_yield_clearance_negative.yaml: '{path}:3: controller.apf_yield_clearance: -0.4 must be a finite number >= 0'
 apf_taper_out_of_range.yaml: '{path}:3: controller.apf_taper: 1.5 must be in [0, 1) (a fraction of the detection range)'
 # Hostile input (issue 14): overflowing and infinite values, limits, duplicate keys, aliases, nesting.
 alias_bomb.yaml: '{path}:12: b5[0]: the document (aliases expanded) holds at least 141205 values, more than the limit of 100000 YAML values (set SWARM_MJ_MAX_YAML_VALUES to raise it)'
