@@ -672,16 +672,20 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-def _bench_controller(overrides: dict[str, str]) -> ControllerParams | None:
-    """The law's parameters that ``bench --set`` asks for (None: the defaults). The bench builds its
-    own scenario, so only the controller section's keys apply."""
+def _bench_controller(overrides: dict[str, str], packed: bool) -> ControllerParams | None:
+    """The law's parameters that ``bench --set`` asks for (None: the bench scenario's own). The bench
+    builds its own scenario, so only the controller section's keys apply; with ``packed`` they
+    apply over the packed law (its yield clearance, :data:`swarm_mj.bench.PACKED_YIELD_CLEARANCE`)."""
     if not overrides:
         return None
     for key in overrides:
         if not key.startswith("controller."):
             raise ScenarioError(f"bench --set {clip(key, 60)}: only controller.KEY=VALUE applies (the "
                                 "bench builds its own swarm, start and region)")
-    return parse_scenario("controller: {}", "bench --set", overrides).controller
+    from swarm_mj.bench import PACKED_YIELD_CLEARANCE
+
+    base = f"controller: {{apf_yield_clearance: {PACKED_YIELD_CLEARANCE!r}}}" if packed else "controller: {}"
+    return parse_scenario(base, "bench --set", overrides).controller
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
@@ -694,11 +698,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
         return EXIT_OK
     _check_outputs(("--out", args.out))
     overrides = _overrides(args.overrides)
-    if args.packed and overrides and "controller.apf_yield_clearance" not in overrides:
-        from swarm_mj.bench import PACKED_YIELD_CLEARANCE  # the packed law's, as without --set
-
-        overrides = {**overrides, "controller.apf_yield_clearance": str(PACKED_YIELD_CLEARANCE)}
-    controller = _bench_controller(overrides)
+    controller = _bench_controller(overrides, args.packed)
     try:
         doc = run_bench(args.robots, args.seconds, args.repeats, warmup=args.warmup,
                         progress=lambda text: sys.stderr.write(text + "\n"), packed=args.packed,

@@ -91,13 +91,18 @@ def test_bench_packed_with_set_keeps_the_packed_clearance_unless_it_is_set(monke
     from swarm_mj.cli import main
 
     seen = []
-    monkeypatch.setattr(bench, "run_bench", lambda *a, controller, **k: seen.append(controller) or
-                        run_bench([6], seconds=0.02, repeats=1, warmup=0.02, controller=controller))
+    monkeypatch.setattr(bench, "run_bench", lambda *a, controller, overrides, **k: seen.append(controller)
+                        or run_bench([6], seconds=0.02, repeats=1, warmup=0.02, controller=controller,
+                                     overrides=overrides))
     cases = (([], PACKED_YIELD_CLEARANCE), (["--set", "controller.apf_yield_clearance=0.4"], 0.4))
     for extra, clearance in cases:
         assert main(["bench", "--packed", "--robots", "6", "--out", str(tmp_path / "b.json"),
                      "--set", "controller.rbf_width=9", *extra]) == 0
         assert seen[-1].rbf_width == 9.0 and seen[-1].apf_yield_clearance == clearance
+        # the JSON's overrides are what was asked for, the law that ran in its controller
+        settings = json.loads((tmp_path / "b.json").read_text())["settings"]
+        assert ("controller.apf_yield_clearance" in settings["overrides"]) is bool(extra)
+        assert settings["controller"]["apf_yield_clearance"] == clearance
 
 
 def test_a_bench_run_that_stops_before_its_window_is_one_line_and_exit_1(monkeypatch, capsys, tmp_path):
