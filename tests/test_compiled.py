@@ -194,8 +194,9 @@ def test_the_yield_clearance_is_exercised_between_its_two_distances():
 @pytest.mark.parametrize("range_mode", ["fixed", "adaptive"])
 def test_a_robot_coming_in_keeps_its_distance_on_either_step(range_mode):
     params = replace(ctl.ControllerParams(), network=False, range_mode=range_mode)
-    assert chase(params, compiled.step) > 0.6
-    assert abs(chase(params, compiled.step) - chase(params, ctl.step)) < 1e-9
+    closest = chase(params, compiled.step)
+    assert closest > 0.6
+    assert abs(closest - chase(params, ctl.step)) < 1e-9
 
 
 @pytest.mark.parametrize("n", [0, 1, 2])
