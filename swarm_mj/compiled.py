@@ -401,8 +401,8 @@ def _pass1(fp: FloatArray, ip: IntArray, pa: FloatArray, na: int, grp: IntArray,
                 hx, hy = sx / max(s_norm, 1e-12), sy / max(s_norm, 1e-12)
                 if ip[YIELDS] != 0:
                     against = min(vx * hx + vy * hy, 0.0) * (1.0 if s_norm > 1e-9 else 0.0)
-                    c_y = fp[YIELD_CLEARANCE]  # controller.yield_weight
-                    if c_y > 0.0:
+                    c_y = fp[YIELD_CLEARANCE]  # controller.yield_weight, for a robot that yields
+                    if c_y > 0.0 and against < 0.0:
                         against = against * min(max((np.sqrt(nearest2) - c_y) / c_y, 0.0), 1.0)
                     vx, vy = vx - against * hx, vy - against * hy
                 tx, ty = _bounded(sx + vx, sy + vy, fp[SHAPE_SPEED_MAX])
