@@ -1,8 +1,8 @@
 # NOT SHIPPED (not in scenarios/): narrow_space at 1,000 robots, the step between the shipped
-# 100-robot scenario and docs/narrow_space_10k.yaml. Every length and time of narrow_space times
-# k = sqrt(1,000 / 100) = 3.162 (rounded to the mm and the ms), the robots and the controller
-# unchanged, as narrow_space_10k.yaml is at k = 10. README "One law": before the yield clearance,
-# seeds 2 and 3 had two robots touch at the circle's return (t = 90.6-90.9 s).
+# 100-robot scenario and docs/narrow_space_10k_x10.yaml. Every length and time of narrow_space
+# times k = sqrt(1,000 / 100) = 3.162 (rounded to the mm and the ms), the robots and the
+# controller unchanged, as narrow_space_10k_x10.yaml is at k = 10. README "One law": before the
+# yield clearance, seeds 2 and 3 had two robots touch at the circle's return (t = 90.6-90.9 s).
 description: "narrow_space at 1,000 robots: every length and time x sqrt(10)"
 seed: 0
 robots:

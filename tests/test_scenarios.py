@@ -13,6 +13,7 @@ from shipped import shipped_params
 
 from swarm_mj import load_scenario, run_scenario
 from swarm_mj.cli import main
+from swarm_mj.expectations import parse_expectation
 from swarm_mj.model import build_spec
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -100,21 +101,56 @@ def test_narrow_space_1k_is_narrow_space_with_every_length_and_time_times_root_1
     assert len(big.expect) == len(small.expect)
 
 
+def test_narrow_space_10k_is_narrow_space_times_10_with_each_shape_held_until_it_fills():
+    """scenarios/narrow_space_10k.yaml (README "Narrow space at 10,000 robots"): every length of
+    narrow_space times 10 (the paper's density, the robots and the controller unchanged), the
+    circle's forming and the blends times 10, and then the two holds the measured fill times ask
+    for: the walls 500 m (100 s at the reference's 5 m/s) farther on, so the ellipse is checked
+    150 s after it is complete, and the returned circle 60 s after. The checks are narrow_space's,
+    bound for bound."""
+    small = load_scenario("narrow_space")
+    big = load_scenario("narrow_space_10k")
+    k = 10.0
+    assert big.robots == dataclasses.replace(small.robots, count=10_000)
+    np.testing.assert_allclose(big.initial.size, np.multiply(small.initial.size, k))
+    assert big.initial.speed_max == small.initial.speed_max
+    assert big.reference == small.reference and big.controller == small.controller
+    for a, b in zip(big.regions, small.regions, strict=True):
+        assert a.shape == b.shape and a.blend == pytest.approx(k * b.blend)
+        np.testing.assert_allclose(a.radius or a.radii, np.multiply(b.radius or b.radii, k))
+    ellipse_done = big.regions[1].start + big.regions[1].blend
+    circle_done = big.regions[2].start + big.regions[2].blend
+    assert big.regions[1].start == pytest.approx(k * small.regions[1].start)
+    hold = 500.0 / big.reference.velocity[0]  # s: the walls' shift at the reference's speed
+    assert big.regions[2].start == pytest.approx(k * small.regions[2].start + hold)
+    for a, b in zip(big.walls, small.walls, strict=True):
+        np.testing.assert_allclose(a.center, np.multiply(b.center, k) + [500.0, 0.0])
+        np.testing.assert_allclose(a.size, np.multiply(b.size, k))
+    big_checks = [parse_expectation(text) for text in big.expect]
+    small_checks = [parse_expectation(text) for text in small.expect]
+    check_times = sorted({e.time for e in big_checks if e.mode == "at"})
+    assert check_times == [k * 10.0, ellipse_done + 150.0, circle_done + 60.0]  # narrow_space: 10, 20, 30 s
+    assert [(e.metric, e.op, e.value, e.mode) for e in big_checks] == \
+        [(e.metric, e.op, e.value, e.mode) for e in small_checks]
+    assert [e.time for e in big_checks if e.mode == "after"] == \
+        [k * e.time for e in small_checks if e.mode == "after"]  # contacts from t = 50 s
+    assert big.simulation.duration == pytest.approx(circle_done + 70.0)
+
+
 @pytest.mark.slow
-def test_narrow_space_10k_starts_within_its_memory_and_keeps_a_sample_every_0_2_s():
-    """The design of docs/narrow_space_10k.yaml (not shipped: its whole 310 s run fails 3 of its 22
-    checks, README "Narrow space at 10,000 robots"); its first second here: 10,000 robots step, no
-    robot starts inside another or a wall, and the run keeps one sample per 0.2 s (every 20th
-    control step), which is what lets it fit in memory."""
+def test_narrow_space_10k_starts_within_its_memory_and_keeps_a_sample_every_0_25_s():
+    """narrow_space_10k's first second: 10,000 robots step, no robot starts inside another or a
+    wall, and the run keeps one sample per 0.25 s (every 25th control step), which is what lets
+    its 460 s fit in memory."""
     from swarm_mj.config import estimate_memory
     from swarm_mj.inputs import LIMITS
 
-    sc = load_scenario(ROOT / "docs" / "narrow_space_10k.yaml")
+    sc = load_scenario("narrow_space_10k")
     assert sc.robots.count == 10_000
     assert sum(estimate_memory(sc).values()) / 1e6 < LIMITS["memory_mb"].value()
     result = run_scenario(sc, duration=1.0)
     assert result.status == "completed", result.message
-    np.testing.assert_allclose(result.times, np.arange(0.0, 1.0 + 1e-9, 0.2), atol=1e-12)
-    assert result.positions.shape == (6, 10_000, 2)
+    np.testing.assert_allclose(result.times, np.arange(0.0, 1.0 + 1e-9, 0.25), atol=1e-12)
+    assert result.positions.shape == (5, 10_000, 2)
     assert result.metrics["min_distance"][0] >= 0.6 - 1e-9  # the start's min_separation
     assert result.metrics["wall_penetrations"].max() == 0

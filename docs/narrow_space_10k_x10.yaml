@@ -1,5 +1,7 @@
-# NOT SHIPPED (not in scenarios/): issue #13's narrow_space_10k, run to its end, and it fails 3
-# of its 22 checks (README "Narrow space at 10,000 robots"; seed 0, contact, 19 min of CPU):
+# NOT SHIPPED (not in scenarios/): narrow_space at 10,000 robots with every length AND every time
+# x 10, issue #13's first design, kept so that the README's runs of it can be repeated. Run to its
+# end it fails 3 of its 22 checks (README "Narrow space at 10,000 robots"; seed 0, contact, 19 min
+# of CPU):
 #   - empty_circle 2.17 and 2.15 spacings at t = 200 and 300 s: room the shape changes opened and
 #     the formation has not yet filled (the ellipse's rear tip at t = 200 s, the circle's top and
 #     bottom rim at t = 300 s, a fifth to two fifths of the mean density there);
@@ -7,6 +9,9 @@
 #   - everything else holds: inside 1.00 / 1.00 / 0.967, rim share 0.22 / 0.16 / 0.29, empty
 #     area <= 0.0006, no robot in or against a wall, and no two robots touching (min distance
 #     0.473 m after t = 50 s; two pairs touched before the yield clearance of README "One law").
+# The shipped scenarios/narrow_space_10k.yaml is this file with each shape held longer before its
+# check, as the measured fill times ask: filling new room does not scale with the lengths.
+#
 # It keeps a sample every 0.2 s (simulation.sample_period): every control step of 10,000 robots
 # for 310 s would need 31 GB.
 #
