@@ -137,6 +137,23 @@ def test_narrow_space_10k_is_narrow_space_times_10_with_each_shape_held_until_it
     assert big.simulation.duration == pytest.approx(circle_done + 70.0)
 
 
+def test_the_x10_schedule_kept_in_docs_is_the_shipped_10k_file_without_its_holds():
+    """docs/narrow_space_10k_x10.yaml, which the README's earlier 10,000-robot runs used: the shipped
+    file with every time x 10 too, so without the 100 s of hold (walls 500 m nearer, the circle's
+    return 100 s earlier, checks at 100, 200 and 300 s, 310 s in all)."""
+    shipped = load_scenario("narrow_space_10k")
+    x10 = load_scenario(ROOT / "docs" / "narrow_space_10k_x10.yaml")
+    small = load_scenario("narrow_space")
+    assert x10.robots == shipped.robots and x10.controller == shipped.controller
+    assert x10.regions[:2] == shipped.regions[:2]
+    assert x10.regions[2] == dataclasses.replace(shipped.regions[2], start=shipped.regions[2].start - 100.0)
+    for a, b in zip(x10.walls, shipped.walls, strict=True):
+        np.testing.assert_allclose(a.center, np.subtract(b.center, [500.0, 0.0]))
+    checks = [parse_expectation(text) for text in x10.expect]
+    assert sorted({e.time for e in checks if e.mode == "at"}) == [100.0, 200.0, 300.0]
+    assert x10.simulation.duration == pytest.approx(10.0 * small.simulation.duration)
+
+
 @pytest.mark.slow
 def test_narrow_space_10k_starts_within_its_memory_and_keeps_a_sample_every_0_25_s():
     """narrow_space_10k's first second: 10,000 robots step, no robot starts inside another or a
