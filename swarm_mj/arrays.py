@@ -2,7 +2,8 @@
 
 The file holds every per-sample array of :class:`swarm_mj.sim.RunResult` under the same name, each
 metric as ``metric_<name>``, the geometry a figure needs (``walls`` as rows of centre and full size,
-``robot_radius``) and ``summary``, the JSON text of :meth:`RunResult.summary`. It is plain numpy
+``robot_radius``), the scenario's ``figure_times`` (s; empty when it has none) and ``summary``, the
+JSON text of :meth:`RunResult.summary`. It is plain numpy
 (no pickles), so ``numpy.load(path)`` reads it anywhere.
 """
 
@@ -52,6 +53,7 @@ class SavedScenario:
     robots: SavedRobots
     walls: tuple[SavedWall, ...]
     source: str = ""
+    figure_times: tuple[float, ...] = ()  # s; files saved before it was kept have none
 
 
 @dataclass
@@ -104,6 +106,7 @@ def save_run(result: RunResult, path: str | Path) -> Path:
         format_version=np.int64(FORMAT_VERSION),
         walls=walls,
         robot_radius=np.float64(sc.robots.radius),
+        figure_times=np.asarray(sc.figure_times or (), dtype=np.float64),
         scenario_name=np.str_(sc.name),
         seed=np.int64(sc.seed),
         status=np.str_(result.status),
@@ -137,6 +140,7 @@ def load_run(path: str | Path) -> SavedRun:
             robots=SavedRobots(count=int(arrays["positions"].shape[1]), radius=float(z["robot_radius"])),
             walls=walls,
             source=str(summary.get("scenario_text", "")),
+            figure_times=tuple(float(t) for t in z["figure_times"]) if "figure_times" in z.files else (),
         )
         return SavedRun(scenario=scenario, metrics=metrics, status=str(z["status"]),
                         message=str(z["message"]), summary_data=summary, **arrays)

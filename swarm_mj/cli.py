@@ -19,7 +19,7 @@ import zipfile
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from types import FrameType
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from swarm_mj.atomic import OutputsNotWritten, output_problem, reason, write_text
 from swarm_mj.config import (
@@ -112,7 +112,8 @@ def _parser() -> argparse.ArgumentParser:
     fig.add_argument("saved", type=Path, metavar="RUN.npz")
     fig.add_argument("-o", "--output", type=Path, required=True, metavar="FILE.png")
     fig.add_argument("--panel-times", type=_float_list, metavar="T1,T2,..",
-                     help="times of the panels, s (default: four evenly spaced)")
+                     help="times of the panels, s (default: the scenario's figure_times, as run --figure "
+                          "draws them; four evenly spaced where the file holds none)")
 
     model = sub.add_parser("model", help="write a scenario's generated MJCF model",
                            description="Write the MJCF that swarm_mj builds for a scenario.")
@@ -365,6 +366,15 @@ def _run_progress(name: str, dynamics: str, duration: float) -> tuple[Progress, 
 def _write_json(path: Path, doc: object) -> None:
     """Write atomically: a crash never leaves a half-written summary under the final name."""
     write_text(path, json.dumps(doc, indent=2))
+
+
+def _panel_times(asked: list[float] | None, run: Any) -> list[float] | None:
+    """The figure's panel times: those asked for, else the scenario's ``figure_times`` that the run
+    (a :class:`~swarm_mj.sim.RunResult` or a saved one) reached, else None (four evenly spaced)."""
+    if asked:
+        return asked
+    end = float(run.times[-1]) if len(run.times) else 0.0  # a shortened run draws what it has
+    return [t for t in run.scenario.figure_times or () if t <= end] or None
 
 
 def _check_outputs(*outputs: tuple[str, Path | None], directory: bool = False) -> None:
@@ -762,10 +772,7 @@ def _write_outputs(args: argparse.Namespace, result: RunResult) -> bool:
 
         return write_video(result, path, view=args.video_view)
 
-    times = args.panel_times or result.scenario.figure_times or None
-    if times:
-        end = float(result.times[-1]) if len(result.times) else 0.0
-        times = [t for t in times if t <= end] or None  # a shortened run draws what it has
+    times = _panel_times(args.panel_times, result)
     outputs = (
         ("--save", args.save, "saved arrays to", save),
         ("--rrd", args.rrd, "wrote recording", rrd),
@@ -801,7 +808,7 @@ def cmd_figure(args: argparse.Namespace) -> int:
         raise ScenarioError(f"{args.saved}: not a run saved with 'swarm-mj run --save' "
                             f"({type(err).__name__}: {clip(str(err), 80)})") from None
     try:
-        print(f"drew figure {draw_figure(run, args.output, args.panel_times)}")
+        print(f"drew figure {draw_figure(run, args.output, _panel_times(args.panel_times, run))}")
     except OSError as err:
         _write_failed("-o", args.output, err, others=False)
         return EXIT_FAILED

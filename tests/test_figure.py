@@ -118,3 +118,22 @@ def test_robots_are_drawn_where_they_are_in_metres(
         assert max(scales) == pytest.approx(min(scales), rel=1e-6)  # one scale for every panel
     finally:
         close(fig)
+
+
+def test_a_saved_run_keeps_its_scenarios_figure_times_for_the_figure_command(
+    mpl: None, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """`swarm-mj figure RUN.npz` draws the panels `run --figure` drew: the scenario's
+    figure_times (those the run reached), not four evenly spaced ones."""
+    import swarm_mj.figure as figure_module
+    from swarm_mj.cli import main
+
+    sc = parse_scenario(TEXT + "figure_times: [0.0, 0.4, 1.1, 1.5]\n", "t.yaml")
+    run = tmp_path / "run.npz"
+    save_run(Simulation(sc, dynamics="ideal", duration=1.2).run(), run)  # shortened, as --duration does
+    assert load_run(run).scenario.figure_times == (0.0, 0.4, 1.1, 1.5)
+    drawn: list = []
+    monkeypatch.setattr(figure_module, "draw_figure", lambda r, path, times: drawn.append(times) or path)
+    assert main(["figure", str(run), "-o", str(tmp_path / "f.png")]) == 0
+    assert main(["figure", str(run), "-o", str(tmp_path / "g.png"), "--panel-times", "0.2,0.6"]) == 0
+    assert drawn == [[0.0, 0.4, 1.1], [0.2, 0.6]]  # 1.5 s lies beyond the shortened run
