@@ -5,9 +5,10 @@ from pathlib import Path
 import mujoco
 import numpy as np
 import pytest
-from shipped import shipped_params
+from shipped import is_large, shipped_params
 
 from swarm_mj import load_scenario, parse_scenario
+from swarm_mj.cli import main
 from swarm_mj.model import build_spec, index_model, model_xml
 from swarm_mj.neighbors import neighbor_pairs
 
@@ -61,19 +62,38 @@ def test_keyframe_holds_the_seed_start_state():
     assert np.min(np.linalg.norm(p[:, None] - p[None], axis=2)[np.triu_indices(3, 1)]) >= 1.0
 
 
-@pytest.mark.parametrize("path", shipped_params())
-def test_checked_in_models_equal_what_the_builder_makes(path):
-    model_file = ROOT / "models" / f"{path.stem}.xml"
-    assert model_file.exists(), f"run: swarm-mj model {path} -o {model_file}"
-    assert model_file.read_text() == model_xml(load_scenario(path))
-    mujoco.MjModel.from_xml_path(str(model_file))  # and it loads as MJCF
+def model_file(path: Path, tmp_path: Path) -> Path:
+    """The scenario's MJCF: models/STEM.xml, or for a large scenario (not kept in git) the file
+    ``swarm-mj model`` writes."""
+    if not is_large(path):
+        return ROOT / "models" / f"{path.stem}.xml"
+    out = tmp_path / f"{path.stem}.xml"
+    assert main(["model", str(path), "-o", str(out)]) == 0
+    return out
 
 
 @pytest.mark.parametrize("path", shipped_params())
-def test_shipped_models_open_at_their_start(path):
+def test_checked_in_models_equal_what_the_builder_makes(path, tmp_path):
+    file = model_file(path, tmp_path)
+    assert file.exists(), f"run: swarm-mj model {path} -o {file}"
+    assert file.read_text() == model_xml(load_scenario(path))
+    mujoco.MjModel.from_xml_path(str(file))  # and it loads as MJCF
+
+
+def test_models_holds_the_small_shipped_scenarios_only():
+    """models/ has the MJCF of every shipped scenario under the large size and nothing else (a
+    10,000-robot file is 5 MB: it is written on demand)."""
+    from shipped import SHIPPED
+
+    assert sorted(p.stem for p in (ROOT / "models").glob("*.xml")) == \
+        sorted(p.stem for p in SHIPPED if not is_large(p))
+
+
+@pytest.mark.parametrize("path", shipped_params())
+def test_shipped_models_open_at_their_start(path, tmp_path):
     """Loaded without its keyframe (mj_resetData), a model file is the start state: no contact,
     positions equal to the keyframe's, and a light and a camera to look at it with."""
-    model = mujoco.MjModel.from_xml_path(str(ROOT / "models" / f"{path.stem}.xml"))
+    model = mujoco.MjModel.from_xml_path(str(model_file(path, tmp_path)))
     data = mujoco.MjData(model)
     mujoco.mj_forward(model, data)
     assert data.ncon == 0
