@@ -3,8 +3,8 @@
 The file holds every per-sample array of :class:`swarm_mj.sim.RunResult` under the same name, each
 metric as ``metric_<name>``, the geometry a figure needs (``walls`` as rows of centre and full size,
 ``robot_radius``), the scenario's ``figure_times`` (s; empty when it has none) and ``summary``, the
-JSON text of :meth:`RunResult.summary`. It is plain numpy
-(no pickles), so ``numpy.load(path)`` reads it anywhere.
+JSON text of :meth:`RunResult.summary`. It is plain numpy (no pickles), so ``numpy.load(path)``
+reads it anywhere.
 """
 
 from __future__ import annotations
@@ -106,7 +106,7 @@ def save_run(result: RunResult, path: str | Path) -> Path:
         format_version=np.int64(FORMAT_VERSION),
         walls=walls,
         robot_radius=np.float64(sc.robots.radius),
-        figure_times=np.asarray(sc.figure_times or (), dtype=np.float64),
+        figure_times=np.asarray(sc.figure_times, dtype=np.float64),
         scenario_name=np.str_(sc.name),
         seed=np.int64(sc.seed),
         status=np.str_(result.status),

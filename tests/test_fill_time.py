@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from swarm_mj import coverage, regions
+from swarm_mj.arrays import FORMAT_VERSION
 
 TOOL = Path(__file__).resolve().parent.parent / "tools" / "fill_time.py"
 spec = importlib.util.spec_from_file_location("fill_time", TOOL)
@@ -28,15 +29,19 @@ def _lattice(spacing: float) -> np.ndarray:
 
 
 def _save(path: Path, frames: list[np.ndarray], dt: float) -> None:
-    """Arrays as `swarm-mj run --save` keeps them, for a still circle of RADIUS at the origin."""
+    """A file in `swarm-mj run --save`'s format (``arrays.load_run`` reads it) of a still circle of
+    RADIUS at the origin."""
     n = max(len(f) for f in frames)
     positions = np.full((len(frames), n, 2), 1e3)  # the unused rows: inactive robots
     active = np.zeros((len(frames), n), dtype=bool)
     for k, f in enumerate(frames):
         positions[k, : len(f)], active[k, : len(f)] = f, True
-    np.savez(path, times=dt * np.arange(len(frames)), positions=positions, active=active,
+    np.savez(path, format_version=np.int64(FORMAT_VERSION), times=dt * np.arange(len(frames)),
+             positions=positions, velocities=np.zeros_like(positions), active=active,
              region=np.tile([RADIUS, RADIUS, 0.0, 0.0, 0.0], (len(frames), 1)),
-             ref_positions=np.zeros((len(frames), 2)))
+             ref_positions=np.zeros((len(frames), 2)), walls=np.zeros((0, 4)), robot_radius=np.float64(0.2),
+             scenario_name=np.str_("still_circle"), seed=np.int64(0), status=np.str_("completed"),
+             message=np.str_(""), summary=np.str_("{}"))
 
 
 def test_a_lattice_is_filled_at_once_and_a_half_empty_circle_when_it_fills(tmp_path):

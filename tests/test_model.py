@@ -5,7 +5,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 import pytest
-from shipped import is_large, shipped_params
+from shipped import SHIPPED, is_large, shipped_params
 
 from swarm_mj import load_scenario, parse_scenario
 from swarm_mj.cli import main
@@ -83,8 +83,6 @@ def test_checked_in_models_equal_what_the_builder_makes(path, tmp_path):
 def test_models_holds_the_small_shipped_scenarios_only():
     """models/ has the MJCF of every shipped scenario under the large size and nothing else (a
     10,000-robot file is 5 MB: it is written on demand)."""
-    from shipped import SHIPPED
-
     assert sorted(p.stem for p in (ROOT / "models").glob("*.xml")) == \
         sorted(p.stem for p in SHIPPED if not is_large(p))
 

@@ -10,25 +10,24 @@ spacings, ``swarm_mj.coverage.largest_empty_circle``, the check ``empty_circle``
 ``--until``, on the region the run recorded at each sample, and prints the fill time: from
 ``--complete`` to the first sample from which it stays at or under ``--bound`` spacings up to
 ``--until`` (the run's own ``metric_empty_circle`` is evaluated only every 2 s). One region per
-run (the saved arrays hold the first group's).
+run (the saved arrays hold the first group's), a circle or an ellipse.
 """
 
 from __future__ import annotations
 
 import argparse
 
-import numpy as np
-
 from swarm_mj import coverage as cv
 from swarm_mj import regions
+from swarm_mj.arrays import load_run
 
 
 def fill_time(path: str, complete: float, until: float, every: float, bound: float,
               verbose: bool = False) -> float | None:
     """Seconds from ``complete`` until the empty circle stays <= ``bound``; None if it never does."""
-    z = np.load(path)
-    times, positions, region = z["times"], z["positions"], z["region"]
-    refs, active = z["ref_positions"], z["active"]
+    run = load_run(path)
+    times, positions, region = run.times, run.positions, run.region
+    refs, active = run.ref_positions, run.active
     stride = max(1, int(round(every / (times[1] - times[0]))))
     settled: float | None = None
     for k in range(0, len(times), stride):
