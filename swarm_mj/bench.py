@@ -3,7 +3,8 @@
 For each robot count the benchmark builds a scaled copy of the narrow-space start (the same density:
 start area and circle scaled by sqrt(N / 100); no walls) and runs it for ``warmup + seconds``. The
 first ``warmup`` seconds are not timed (compiling, caches, the robots' start at up to 4 m/s); over
-the rest it measures, per physics step, in CPU time of this one process:
+the rest, up to the run's last physics step, it measures, per physics step, in CPU time of this one
+process:
 
 - ``floor``: a bare ``mj_step`` on a copy of the loop's state, taken just before each of the
   loop's own steps (:class:`FloorProbe`): the same model, state, controls and contacts;
@@ -11,7 +12,13 @@ the rest it measures, per physics step, in CPU time of this one process:
   the probe's own cost;
 - the loop's parts, timed inside the loop over the whole run (:attr:`swarm_mj.sim.RunResult.timings`);
 - ``record``: writing the run's ``.rrd``, per physics step of the run, less the fixed part that a
-  file costs whatever its length (reported on its own, in ms per file; :func:`_record_costs`).
+  file costs whatever its length (reported on its own, in ms per file; :func:`_record_costs`);
+- ``end of run``: what a run costs once at its end (its last physics step, the last control step and
+  sample, with the coverage it always evaluates afresh, the result's arrays and the checks), in ms
+  per run, on its own: charged to the steps, a short window would weigh it as if it came every
+  window. The window then holds the coverage evaluations a run makes every
+  :data:`swarm_mj.metrics.COVERAGE_PERIOD` (2 s) at their own rate when ``seconds`` is a multiple of it
+  (the default 2 s: one).
 
 Ratios to the floor are the headline: floor and loop are timed interleaved in one process, so load
 from other processes on a shared machine slows both alike. The real-time factor (simulated seconds
@@ -142,6 +149,18 @@ class FloorProbe:
         self.steps = 0
         self.contacts = 0  # contacts summed over the timed steps (the loop's state before each)
         self.first_cpu: float | None = None  # process time when the timed window opened
+        # process time at the last call's entry and the probe's own CPU s before it: the window
+        # runs from the first call to the last (steps - 1 whole steps of the loop), so that the
+        # run's end (its last step, last sample, result and checks) is not charged to its steps
+        self.last_cpu: float | None = None
+        self.overhead_before_last_s = 0.0
+
+    @property
+    def window_s(self) -> float:
+        """CPU s of the loop from the first call to the last, less the probe's own."""
+        if self.first_cpu is None or self.last_cpu is None:
+            return 0.0
+        return self.last_cpu - self.first_cpu - self.overhead_before_last_s
 
     def __call__(self, m: mujoco.MjModel, d: mujoco.MjData) -> None:
         enter = time.process_time()
@@ -149,6 +168,7 @@ class FloorProbe:
             return
         if self.first_cpu is None:
             self.first_cpu = enter
+        self.last_cpu, self.overhead_before_last_s = enter, self.overhead_s
         s = self.scratch
         s.time = d.time
         s.qpos[:] = d.qpos
@@ -179,12 +199,13 @@ def _measure(scenario: Scenario, warmup: float, packed: bool = False) -> tuple[d
     sim.step_probe = probe
     result = sim.run()
     end = time.process_time()
-    if probe.first_cpu is None or probe.steps == 0:
-        why = result.message if result.status != "completed" else "--seconds is shorter than a step"
+    if probe.last_cpu is None or probe.steps < 2:
+        why = result.message if result.status != "completed" else "--seconds is shorter than two steps"
         raise RuntimeError(f"bench run with {scenario.robots.count} robots: nothing timed ({why})")
-    loop = (end - probe.first_cpu - probe.overhead_s) / probe.steps
+    steps = probe.steps - 1  # whole steps of the loop between the probe's first and last calls
     # A run that diverged inside the timed window is timed up to there, and says so.
-    return {"floor_s": probe.floor_s / probe.steps, "loop_s": loop, "steps": probe.steps,
+    return {"floor_s": probe.floor_s / probe.steps, "loop_s": probe.window_s / steps, "steps": steps,
+            "end_of_run_s": end - probe.last_cpu - (probe.overhead_s - probe.overhead_before_last_s),
             "contacts_per_step": probe.contacts / probe.steps, "status": result.status,
             "message": result.message}, result
 
@@ -252,6 +273,7 @@ def bench_size(n: int, seconds: float, repeats: int, warmup: float, packed: bool
         "record_s": median("record_s"),
         "record_fixed_s": median("record_fixed_s"),
         "record_file_s": median("record_file_s"),
+        "end_of_run_s": median("end_of_run_s"),
         "parts_s": {k: statistics.median(p[k] for p in parts) for k in parts[0]} if parts[0] else {},
         "contacts_per_step": median("contacts_per_step"),
         "loop_over_floor": ratio,
@@ -293,7 +315,7 @@ def solver_jam(solvers: Sequence[str] = ("CG", "Newton"), frictions: Sequence[fl
     return rows
 
 
-def run_bench(sizes: Sequence[int], seconds: float = 1.0, repeats: int = 3, warmup: float = 1.0,
+def run_bench(sizes: Sequence[int], seconds: float = 2.0, repeats: int = 3, warmup: float = 1.0,
               progress: Callable[[str], None] | None = None, packed: bool = False,
               controller: ControllerParams | None = None,
               overrides: dict[str, str] | None = None) -> dict[str, Any]:
@@ -322,7 +344,7 @@ def run_bench(sizes: Sequence[int], seconds: float = 1.0, repeats: int = 3, warm
 
 def format_bench(doc: dict[str, Any]) -> str:
     header = ["robots", "contacts/step", "floor us/step", "loop us/step", "loop/floor", "real time x",
-              "+record/floor", "real time x", "record/loop", "record fixed ms",
+              "+record/floor", "real time x", "record/loop", "record fixed ms", "end of run ms",
               "parts over the whole run (us/step)"]
     lines = []
     for r in doc["sizes"]:
@@ -331,7 +353,7 @@ def format_bench(doc: dict[str, Any]) -> str:
                       f"{r['loop_s'] * 1e6:.0f}", f"{r['loop_over_floor']:.2f}",
                       f"{r['real_time_factor']:.2f}", f"{r['loop_and_record_over_floor']:.2f}",
                       f"{r['real_time_factor_with_record']:.2f}", f"{r['record_over_loop']:.1%}",
-                      f"{r['record_fixed_s'] * 1e3:.0f}", parts])
+                      f"{r['record_fixed_s'] * 1e3:.0f}", f"{r['end_of_run_s'] * 1e3:.0f}", parts])
     widths = [max(len(x[k]) for x in [header, *lines]) for k in range(len(header))]
     table = "\n".join("  ".join(c.ljust(w) for c, w in zip(row, widths, strict=True)).rstrip()
                       for row in [header, *lines])

@@ -180,8 +180,10 @@ def _parser() -> argparse.ArgumentParser:
                            "real-time factor, and write JSON with the machine and versions.")
     bench.add_argument("--robots", type=_count_list, default=[100, 1000], metavar="LIST",
                        help="robot counts, e.g. 100,1000,10000 (default: 100,1000)")
-    bench.add_argument("--seconds", type=_bench_seconds, default=1.0,
-                       help=f"simulated seconds per measured run (at most {MAX_BENCH_SECONDS:g})")
+    bench.add_argument("--seconds", type=_bench_seconds, default=2.0,
+                       help="simulated seconds of the timed window (default 2.0: a run evaluates "
+                            "coverage every 2 s, so the window holds it at a run's own rate; at most "
+                            f"{MAX_BENCH_SECONDS:g})")
     bench.add_argument("--repeats", type=_repeats, default=3,
                        help=f"repeats per size, 1 to {MAX_REPEATS} (medians are reported)")
     bench.add_argument("--warmup", type=_bench_seconds, default=1.0,

@@ -1,7 +1,9 @@
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
+import time
 
 import numpy as np
 
@@ -30,7 +32,9 @@ def test_bench_reports_ratios_to_the_floor(tmp_path):
     # Structure only: the numbers are machine-dependent and are never asserted against a threshold.
     doc = run_bench([12], seconds=0.05, repeats=1, warmup=0.02)
     row = doc["sizes"][0]
-    assert row["robots"] == 12 and row["steps"] == 25  # the timed window only, not the warm-up
+    # the timed window only, not the warm-up: the 24 whole steps between the probe's first call
+    # (t = 0.02 s) and its last (the run's last step, t = 0.068 s)
+    assert row["robots"] == 12 and row["steps"] == 24
     assert all(
         math.isfinite(row[k]) and row[k] > 0
         for k in ("floor_s", "loop_s", "record_fixed_s", "loop_over_floor", "real_time_factor")
@@ -42,6 +46,35 @@ def test_bench_reports_ratios_to_the_floor(tmp_path):
     assert "12" in format_bench(doc)
     path = write_bench(doc, tmp_path / "b.json")
     assert json.loads(path.read_text())["versions"]["mujoco"]
+
+
+def test_the_runs_end_is_timed_on_its_own_not_charged_to_its_steps(monkeypatch):
+    # A run's end (its last sample's fresh coverage, the result's arrays, the checks) comes once a
+    # run; in a short window it would weigh as if it came every window. Planted: 0.2 s of CPU in
+    # the checks, which run after the last physics step.
+    import swarm_mj.sim as sim_module
+
+    burn_s = 0.2
+    real_check = sim_module.Simulation._check
+
+    def slow_check(self, exp, result):
+        start = time.process_time()
+        while time.process_time() - start < burn_s:
+            pass
+        return real_check(self, exp, result)
+
+    monkeypatch.setattr(sim_module.Simulation, "_check", slow_check)
+    sc = dataclasses.replace(scaled_scenario(12, 0.07), expect=("inside_fraction >= 0 at end",))
+    row = bench_size_of(sc)
+    assert row["end_of_run_s"] >= burn_s
+    assert row["loop_s"] * row["steps"] < burn_s / 2  # the window's 24 steps hold none of it
+
+
+def bench_size_of(scenario):
+    from swarm_mj.bench import _measure
+
+    row, _ = _measure(scenario, warmup=0.02)
+    return row
 
 
 def test_floor_probe_steps_a_copy_and_leaves_the_run_unchanged():
