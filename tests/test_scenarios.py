@@ -98,7 +98,14 @@ def test_narrow_space_1k_is_narrow_space_with_every_length_and_time_times_root_1
     for a, b in zip(big.walls, small.walls, strict=True):
         np.testing.assert_allclose([*a.center, *a.size], np.multiply([*b.center, *b.size], k), atol=1e-3)
     assert abs(big.simulation.duration - k * small.simulation.duration) < 1e-3
-    assert len(big.expect) == len(small.expect)
+    # the checks are narrow_space's, bound for bound, at its times times sqrt(10)
+    big_checks = [parse_expectation(text) for text in big.expect]
+    small_checks = [parse_expectation(text) for text in small.expect]
+    assert [(e.metric, e.op, e.value, e.mode) for e in big_checks] == \
+        [(e.metric, e.op, e.value, e.mode) for e in small_checks]
+    np.testing.assert_allclose([e.time for e in big_checks if e.time is not None],
+                               [k * e.time for e in small_checks if e.time is not None], atol=1e-3)
+    assert [e.time is None for e in big_checks] == [e.time is None for e in small_checks]
 
 
 def test_narrow_space_10k_is_narrow_space_times_10_with_each_shape_held_until_it_fills():
