@@ -124,9 +124,13 @@ def test_bench_packed_with_set_keeps_the_packed_clearance_unless_it_is_set(monke
     from swarm_mj.cli import main
 
     seen = []
-    monkeypatch.setattr(bench, "run_bench", lambda *a, controller, overrides, **k: seen.append(controller)
-                        or run_bench([6], seconds=0.02, repeats=1, warmup=0.02, controller=controller,
-                                     overrides=overrides))
+
+    def tiny_bench(*args, controller, overrides, **kwargs):  # the law the CLI asks for, on 6 robots
+        seen.append(controller)
+        return run_bench([6], seconds=0.02, repeats=1, warmup=0.02, controller=controller,
+                         overrides=overrides)
+
+    monkeypatch.setattr(bench, "run_bench", tiny_bench)
     cases = (([], PACKED_YIELD_CLEARANCE), (["--set", "controller.apf_yield_clearance=0.4"], 0.4))
     for extra, clearance in cases:
         assert main(["bench", "--packed", "--robots", "6", "--out", str(tmp_path / "b.json"),
