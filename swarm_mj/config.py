@@ -800,8 +800,8 @@ def estimate_memory(s: Scenario) -> dict[str, float]:
     what runs measured (tests/test_hostile.py checks both sides; the README has the figures).
 
     - Recorded samples: every kept sample (every control step, or every ``sample_period``) keeps
-      positions, velocities, ranges and flags of every robot and about 26 metrics, first in lists,
-      then as arrays: 100 bytes per robot and 5 kB per sample.
+      positions, velocities, ranges and two flags of every robot (42 bytes, written once into the
+      run's arrays) and about 26 metrics: 50 bytes per robot and 5 kB per sample.
     - RBF network: weights (N, n, 2) and features (N, n) with their temporaries: 48 bytes per robot
       and centre.
     - Model: MuJoCo's model and data, about 20 kB per robot.
@@ -821,7 +821,7 @@ def estimate_memory(s: Scenario) -> dict[str, float]:
     per_robot = math.pi * reach**2 / (2.0 * math.sqrt(3.0) * s.robots.radius**2)
     pairs = n * min(n, per_robot)
     return {
-        "recorded samples": samples * (100.0 * n + 400.0 * groups + 5000.0),
+        "recorded samples": samples * (50.0 * n + 400.0 * groups + 5000.0),
         "RBF network": 48.0 * n * centres + 200.0 * centres,
         "model": 20e3 * (n + len(s.walls) + _pillar_count(s)),
         "neighbour pairs": 100.0 * pairs,

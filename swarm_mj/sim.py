@@ -10,6 +10,7 @@ in place; :mod:`swarm_mj.plant` is their readable reference. No MuJoCo callbacks
 
 from __future__ import annotations
 
+import mmap
 import time as wallclock
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
@@ -155,6 +156,48 @@ class RunResult:
         }
 
 
+def _sample_buffer(shape: tuple[int, ...], dtype: type) -> NDArray[Any]:
+    """An uninitialised array for the kept samples, in memory that refuses transparent huge pages.
+
+    numpy asks the kernel for huge pages for arrays of 4 MiB or more; where the kernel then
+    compacts memory to find one at the first write (Linux's default ``defrag = madvise``), writing
+    a row of positions cost 0.9 ms at 10,000 robots against 0.3 ms with ordinary pages (the samples
+    are written once, in order, and rarely read: huge pages gain them nothing). An anonymous map
+    with ``MADV_NOHUGEPAGE`` where the platform has it, else ``np.empty``.
+    """
+    count = int(np.prod(shape))
+    advice = getattr(mmap, "MADV_NOHUGEPAGE", None)
+    if advice is None or count == 0:
+        return np.empty(shape, dtype=dtype)
+    pages = mmap.mmap(-1, count * np.dtype(dtype).itemsize)  # zero-filled, touched only when written
+    pages.madvise(advice)
+    return np.frombuffer(pages, dtype=dtype, count=count).reshape(shape)
+
+
+class _SampleStore:
+    """The kept samples' per-robot arrays, written in place as the run goes.
+
+    Allocated for the most samples the run can keep (:func:`_sample_buffer`: a page is only
+    touched when a sample is written to it, so a run that stops early costs what it kept); the
+    result's arrays are the first ``count`` rows. Appending per-sample arrays to lists and stacking
+    them at the end cost a second copy of every sample and, at 10,000 robots, 1.6 ms of CPU a
+    sample at the run's end (0.25 s for 151 samples).
+    """
+
+    def __init__(self, capacity: int, n: int) -> None:
+        self.positions = _sample_buffer((capacity, n, 2), np.float64)  # m
+        self.velocities = _sample_buffer((capacity, n, 2), np.float64)  # m/s
+        self.ranges = _sample_buffer((capacity, n), np.float64)  # m, the law's detection ranges (0 without)
+        self.active = _sample_buffer((capacity, n), np.bool_)
+        self.inert = _sample_buffer((capacity, n), np.bool_)
+        self.count = 0
+
+    def kept(self) -> tuple[FloatArray, FloatArray, FloatArray, NDArray[np.bool_], NDArray[np.bool_]]:
+        k = self.count
+        return (self.positions[:k], self.velocities[:k], self.ranges[:k], self.active[:k],
+                self.inert[:k])
+
+
 def _frozen(a: NDArray[Any]) -> NDArray[Any]:
     """A read-only view of ``a`` (no copy)."""
     view = a.view()
@@ -275,11 +318,13 @@ class Simulation:
                 self.data.qvel[self.index.dof[chosen].ravel()] = 0.0
             self.data.ctrl[self.index.ctrl[chosen].ravel()] = 0.0
 
-    def positions(self) -> FloatArray:
-        return self.data.qpos[self.index.qpos]  # (N, 2)
+    def positions(self, out: FloatArray | None = None) -> FloatArray:
+        """A copy of every robot's position, (N, 2), m; into ``out`` when given."""
+        return np.take(self.data.qpos, self.index.qpos, out=out)
 
-    def velocities(self) -> FloatArray:
-        return self.data.qvel[self.index.dof]  # (N, 2)
+    def velocities(self, out: FloatArray | None = None) -> FloatArray:
+        """A copy of every robot's velocity, (N, 2), m/s; into ``out`` when given."""
+        return np.take(self.data.qvel, self.index.dof, out=out)
 
     # --- metrics -------------------------------------------------------------------------------
 
@@ -358,22 +403,19 @@ class Simulation:
         geom_robot = np.ascontiguousarray(idx.geom_robot, dtype=np.int64)  # (ngeom,)
         write_forces = self.plant_kernel.write
         times: list[float] = []
-        pos: list[FloatArray] = []
-        vel: list[FloatArray] = []
         refs: list[FloatArray] = []
         shapes: list[list[tuple[float, float, float, float, float]]] = []
         regions_seen: list[tuple[regions.Region, ...]] = []
         compound = False
-        alive: list[NDArray[np.bool_]] = []
-        inert: list[NDArray[np.bool_]] = []
-        ranges: list[FloatArray] = []
         n_groups = len(self.formations.groups)
+        samples_every = sc.simulation.samples_every  # control steps per kept sample
+        # every samples_every-th control step and the last: at most this many samples
+        store = _SampleStore(n_steps // self.control_every // samples_every + 2, sc.robots.count)
         series: dict[str, list[float]] = {k: [] for k in METRICS}
         status: Status = "completed"
         message = ""
         contacts = [0, 0]
         impulse = 0.0  # N s of normal contact force since the last sample
-        samples_every = sc.simulation.samples_every  # control steps per kept sample
         sample_index = 0  # control step of the last kept sample
         clock = wallclock.perf_counter
         # read-only views of the loop's own per-robot state, made once: the failures change active
@@ -394,7 +436,13 @@ class Simulation:
                     control_index = k // self.control_every
                     # a sample every samples_every control steps, and at the run's last control step
                     keep = control_index % samples_every == 0 or k + self.control_every > n_steps
-                    p, v = self.positions(), self.velocities()  # copies (index arrays), kept as samples
+                    # copies (index arrays): a kept sample's straight into its row of the store
+                    # (never written again); the others fresh, as a controller may keep them
+                    if keep:
+                        p = self.positions(out=store.positions[store.count])
+                        v = self.velocities(out=store.velocities[store.count])
+                    else:
+                        p, v = self.positions(), self.velocities()
                     # MuJoCo's warnings and, at the start, the positions and speeds (the speeds are
                     # guarded every physics step, below); the message only on a fault
                     if k == 0 or self._warned():
@@ -427,16 +475,16 @@ class Simulation:
                             (contacts[0], contacts[1]), mean_force, last=k + self.control_every > n_steps,
                             force=forces, sensed_pairs=sensed.neighbors)
                         times.append(t)
-                        pos.append(p)
-                        vel.append(v)
                         refs.append(p_refs)
                         shapes.append([regions.parameters(sh) for sh in group_shapes])
                         regions_seen.append(group_shapes)
                         compound = compound or not all(regions.is_basic(sh) for sh in group_shapes)
-                        alive.append(self.active.copy())
-                        inert.append(self.inert.copy())
-                        ranges.append(out.ranges if out is not None and out.ranges is not None
-                                      else np.zeros(len(p)))
+                        row = store.count
+                        store.active[row] = self.active
+                        store.inert[row] = self.inert
+                        store.ranges[row] = (out.ranges if out is not None and out.ranges is not None
+                                             else 0.0)
+                        store.count += 1
                         for key, value in sample.items():
                             series[key].append(value)
                         contacts = [0, 0]
@@ -488,24 +536,24 @@ class Simulation:
             getattr(self.controller, "finish", lambda: None)()  # work still in flight
         wall = wallclock.perf_counter() - started
         cpu = wallclock.process_time() - cpu_started
-        n = sc.robots.count
         group_refs = np.asarray(refs).reshape(-1, n_groups, 2)
         group_regions = np.asarray(shapes).reshape(-1, n_groups, 5)
+        positions, velocities, kept_ranges, alive, inert = store.kept()
         result = RunResult(
             scenario=sc,
             times=np.asarray(times),
-            positions=np.asarray(pos).reshape(-1, n, 2),
-            velocities=np.asarray(vel).reshape(-1, n, 2),
+            positions=positions,
+            velocities=velocities,
             ref_positions=group_refs[:, 0],
             region=group_regions[:, 0],
-            active=np.asarray(alive).reshape(-1, n),
+            active=alive,
             metrics={k: np.asarray(v) for k, v in series.items()},
             group=self.group.copy(),
             group_regions=group_regions,
             group_refs=group_refs,
             group_shapes=tuple(regions_seen) if compound else None,
-            inert=np.asarray(inert).reshape(-1, n),
-            ranges=np.asarray(ranges).reshape(-1, n),
+            inert=inert,
+            ranges=kept_ranges,
             status=status,
             message=message,
             wall_time=wall,

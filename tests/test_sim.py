@@ -259,6 +259,41 @@ def test_a_sample_period_keeps_fewer_samples_of_the_same_run(head_on_text):
     assert cc.max() == fc.max()
 
 
+class _Keeper:
+    """Asks for no force and keeps every step's sensed positions and velocities, as a law may."""
+
+    def reset(self, n_robots, robot, dt):
+        self.seen = []
+
+    def step(self, sensed, dt):
+        self.seen.append((sensed.t, sensed.positions, sensed.velocities,
+                          sensed.positions.copy(), sensed.velocities.copy()))
+        return np.zeros((sensed.n_robots, 2))
+
+
+def test_the_states_a_law_sees_stay_as_they_were_and_the_kept_ones_are_the_samples(head_on_text):
+    # The kept samples are written straight into the run's arrays; the other steps' states are
+    # fresh arrays: nothing a law was given changes after its step, with or without a sample period.
+    # The two robots start moving and the paper's disturbance pushes them, so every step differs.
+    for period in (None, "0.03"):
+        overrides = {"initial.speed_max": "1.0", "plant.disturbance.model": "paper",
+                     "simulation.duration": "1.0"}
+        if period is not None:
+            overrides["simulation.sample_period"] = period
+        law = _Keeper()
+        result = Simulation(parse_scenario(head_on_text, "headon.yaml", overrides), controller=law).run()
+        assert result.status == "completed"
+        assert np.ptp(result.positions[:, 0, 0]) > 0 and np.ptp(result.velocities[:, 0, 0]) > 0
+        for _, p, v, p_then, v_then in law.seen:
+            np.testing.assert_array_equal(p, p_then)
+            np.testing.assert_array_equal(v, v_then)
+        by_time = {t: (p_then, v_then) for t, _, _, p_then, v_then in law.seen}
+        assert len(result.times) < len(law.seen) if period else len(result.times) == len(law.seen)
+        for k, t in enumerate(result.times):
+            np.testing.assert_array_equal(result.positions[k], by_time[t][0])
+            np.testing.assert_array_equal(result.velocities[k], by_time[t][1])
+
+
 @pytest.mark.parametrize(("value", "allowed"), [("0.015", "whole multiple of control_period"),
                                                  ("0.005", "whole multiple of control_period"),
                                                  ("100", "must not exceed duration")])
