@@ -530,10 +530,18 @@ class Simulation:
                 spent["physics"] += clock() - tock
         except KeyboardInterrupt:
             status = "interrupted"
-            message = f"interrupted at t={times[-1] if times else 0.0:.3f} s"
         finally:
             mujoco.set_mju_user_warning(previous_handler)
             getattr(self.controller, "finish", lambda: None)()  # work still in flight
+        # A Ctrl-C can land between a sample's parts (its time, its rows, its metrics): keep the
+        # samples that are whole, so that every array of the result has one row per time.
+        whole = min(len(times), len(refs), len(shapes), len(regions_seen), store.count,
+                    *(len(values) for values in series.values()))
+        for parts in (times, refs, shapes, regions_seen, *series.values()):
+            del parts[whole:]
+        store.count = whole
+        if status == "interrupted":
+            message = f"interrupted at t={times[-1] if times else 0.0:.3f} s"
         wall = wallclock.perf_counter() - started
         cpu = wallclock.process_time() - cpu_started
         group_refs = np.asarray(refs).reshape(-1, n_groups, 2)

@@ -294,6 +294,52 @@ def test_the_states_a_law_sees_stay_as_they_were_and_the_kept_ones_are_the_sampl
             np.testing.assert_array_equal(result.velocities[k], by_time[t][1])
 
 
+class _BreaksMidway(dict):
+    """A sample whose storing a Ctrl-C interrupts after its first few metrics."""
+
+    def items(self):
+        for k, item in enumerate(super().items()):
+            if k == 3:
+                raise KeyboardInterrupt
+            yield item
+
+
+@pytest.mark.parametrize("where", ["region parameters", "metric series"])
+def test_a_ctrl_c_inside_a_sample_keeps_whole_samples_only(head_on_text, monkeypatch, where):
+    # The interrupt lands after the sample's time is stored and before the rest: the result keeps
+    # the samples that are whole, one row of every array per time (the recording needs it).
+    import swarm_mj.sim as sim_module
+
+    sim = Simulation(parse_scenario(head_on_text, "headon.yaml"))
+    calls = {"n": 0}
+    if where == "region parameters":
+        real = sim_module.regions.parameters
+
+        def parameters(shape):
+            calls["n"] += 1
+            if calls["n"] == 40:
+                raise KeyboardInterrupt
+            return real(shape)
+
+        monkeypatch.setattr(sim_module.regions, "parameters", parameters)
+    else:
+        real_sample = sim.metrics.sample
+
+        def sample(*args, **kwargs):
+            calls["n"] += 1
+            out = real_sample(*args, **kwargs)
+            return _BreaksMidway(out) if calls["n"] == 40 else out
+
+        monkeypatch.setattr(sim.metrics, "sample", sample)
+    result = sim.run()
+    assert result.status == "interrupted"
+    assert len(result.times) == 39
+    assert result.positions.shape[0] == result.velocities.shape[0] == result.active.shape[0] == 39
+    assert result.ranges.shape[0] == result.inert.shape[0] == result.group_regions.shape[0] == 39
+    assert all(len(values) == 39 for values in result.metrics.values())
+    assert result.message == f"interrupted at t={result.times[-1]:.3f} s"
+
+
 @pytest.mark.parametrize(("value", "allowed"), [("0.015", "whole multiple of control_period"),
                                                  ("0.005", "whole multiple of control_period"),
                                                  ("100", "must not exceed duration")])
