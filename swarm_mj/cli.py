@@ -177,7 +177,9 @@ def _parser() -> argparse.ArgumentParser:
                            description="Measure, per physics step and for each robot count, the bare "
                            "mj_step floor (timed in the loop, on a copy of its state, in CPU time), the "
                            "whole loop and its parts, and recording; print ratios to the floor and the "
-                           "real-time factor, and write JSON with the machine and versions.")
+                           "real-time factor, and write JSON with the machine and versions. The window "
+                           "ends at the run's last physics step; what a run costs once at its end (the "
+                           "last sample, the result, the checks) is reported apart, in ms per run.")
     bench.add_argument("--robots", type=_count_list, default=[100, 1000], metavar="LIST",
                        help="robot counts, e.g. 100,1000,10000 (default: 100,1000)")
     bench.add_argument("--seconds", type=_bench_seconds, default=2.0,
