@@ -218,18 +218,22 @@ def _record_costs(result: Any, steps: int) -> dict[str, float]:
     timed by writing only the first and the last sample (``record_every`` = the sample count); the
     rest, charged per physics step, is what recording adds to the loop. A first, untimed write
     starts rerun's recording machinery (imports, the first stream: about 0.3 s once a process).
+    Each file is written twice, in turn, and the faster write kept: one write each read the fixed
+    part above the whole file once, with a 10,000-robot run on the machine's other core.
     """
     from swarm_mj.record import write_rrd
 
     samples = max(len(result.times), 1)
+    whole = fixed = float("inf")
     with tempfile.TemporaryDirectory() as tmp:
         write_rrd(result, Path(tmp) / "warm.rrd", record_every=samples)
-        t0 = time.process_time()
-        write_rrd(result, Path(tmp) / "bench.rrd")
-        t1 = time.process_time()
-        write_rrd(result, Path(tmp) / "fixed.rrd", record_every=samples)
-        t2 = time.process_time()
-    whole, fixed = t1 - t0, t2 - t1
+        for _ in range(2):
+            t0 = time.process_time()
+            write_rrd(result, Path(tmp) / "bench.rrd")
+            t1 = time.process_time()
+            write_rrd(result, Path(tmp) / "fixed.rrd", record_every=samples)
+            t2 = time.process_time()
+            whole, fixed = min(whole, t1 - t0), min(fixed, t2 - t1)
     return {"record_file_s": whole, "record_fixed_s": fixed,
             "record_s": max(whole - fixed, 0.0) / steps}
 
