@@ -11,6 +11,7 @@ from swarm_mj.bench import (
     PACKED_SPACING,
     PACKED_YIELD_CLEARANCE,
     FloorProbe,
+    _measure,
     format_bench,
     packed_start,
     run_bench,
@@ -65,16 +66,9 @@ def test_the_runs_end_is_timed_on_its_own_not_charged_to_its_steps(monkeypatch):
 
     monkeypatch.setattr(sim_module.Simulation, "_check", slow_check)
     sc = dataclasses.replace(scaled_scenario(12, 0.07), expect=("inside_fraction >= 0 at end",))
-    row = bench_size_of(sc)
+    row, _ = _measure(sc, warmup=0.02)
     assert row["end_of_run_s"] >= burn_s
     assert row["loop_s"] * row["steps"] < burn_s / 2  # the window's 24 steps hold none of it
-
-
-def bench_size_of(scenario):
-    from swarm_mj.bench import _measure
-
-    row, _ = _measure(scenario, warmup=0.02)
-    return row
 
 
 def test_floor_probe_steps_a_copy_and_leaves_the_run_unchanged():
