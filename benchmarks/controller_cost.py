@@ -2,7 +2,7 @@
 
 Usage::
 
-    nice -n 10 python tools/controller_cost.py            # narrow_space, 100 robots, 3 s, 3 repeats
+    nice -n 10 python benchmarks/controller_cost.py            # narrow_space, 100 robots, 3 s, 3 repeats
 
 Runs the scenario in contact dynamics under the paper law, the cheah2009 baseline and the README's
 example controller (``examples/simple_controller.py``), alternating them, and prints per control
@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from swarm_mj import load_scenario
-from swarm_mj.sim import Simulation
+from swarm_mj.run.loop import Simulation
 
 
 def main() -> None:

@@ -2,10 +2,10 @@
 scenarios/narrow_space_10k.yaml's holds, README "Narrow space at 10,000 robots").
 
     swarm-mj run narrow_space --seed 0 --save ns.npz
-    python tools/fill_time.py ns.npz --complete 15 --until 20 --every 0.1
+    python benchmarks/fill_time.py ns.npz --complete 15 --until 20 --every 0.1
 
 For a run saved with ``--save``, it recomputes the largest empty circle of the formation (in
-spacings, ``swarm_mj.coverage.largest_empty_circle``, the check ``empty_circle``) at every
+spacings, ``swarm_mj.metrics.coverage.largest_empty_circle``, the check ``empty_circle``) at every
 ``--every`` seconds of kept samples from ``--complete`` (when the new shape is complete) to
 ``--until``, on the region the run recorded at each sample, and prints the fill time: from
 ``--complete`` to the first sample from which it stays at or under ``--bound`` spacings up to
@@ -17,9 +17,9 @@ from __future__ import annotations
 
 import argparse
 
-from swarm_mj import coverage as cv
-from swarm_mj import regions
-from swarm_mj.arrays import load_run
+from swarm_mj.geometry import regions
+from swarm_mj.metrics import coverage as cv
+from swarm_mj.outputs.arrays import load_run
 
 
 def fill_time(path: str, complete: float, until: float, every: float, bound: float,

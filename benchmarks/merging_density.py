@@ -1,11 +1,12 @@
 """Why merging's density checks, when they read the k = 6 density, read what they read (the
 study in README "Merging"; the checks now read Voronoi cells, ``coverage.cell_density``).
 
-    python tools/merging_density.py RUN.npz [RUN.npz ...]   # runs saved with `swarm-mj run merging --save`
-    python tools/merging_density.py --references [--starts 8]
+    # runs saved with `swarm-mj run merging --save`:
+    python benchmarks/merging_density.py RUN.npz [RUN.npz ...]
+    python benchmarks/merging_density.py --references [--starts 8]
 
 For each saved run, at its last sample (the merged circle) and just before the merge event (each
-group in its own circle), it prints what the checks' former estimator (swarm_mj.coverage.knn_density,
+group in its own circle), it prints what the checks' former estimator (swarm_mj.metrics.coverage.knn_density,
 k = 6, edge-corrected) reads per robot class, against estimators that do not read the local order:
 Voronoi cells clipped to the region (robots per area, on a 5 cm grid) and the k = 1 and k = 12
 densities. "Outer row" is the robots within 0.9 hexagonal spacings of the rim. psi6 is the usual
@@ -29,9 +30,9 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from swarm_mj import coverage as cv
-from swarm_mj import regions
-from swarm_mj.config import parse_scenario
+from swarm_mj.geometry import regions
+from swarm_mj.metrics import coverage as cv
+from swarm_mj.scenario.load import parse_scenario
 
 FloatArray = NDArray[np.float64]
 OUTER = 0.9  # spacings from the rim within which a robot counts as the outer row

@@ -1,6 +1,6 @@
 """One sample of the metrics, numpy reference against the compiled kernel, in CPU time.
 
-Runs the bench's narrow-space start (``swarm_mj.bench.scaled_scenario(n, seconds)``) and keeps the
+Runs the bench's narrow-space start (``swarm_mj.studies.bench.scaled_scenario(n, seconds)``) and keeps the
 inputs of its last few samples, then times ``MetricSampler.sample`` on them with the numpy path
 (``compiled=False``, the code before metric_kernels) and the compiled one, interleaved batch by
 batch in one process so that load on a shared machine slows both alike. Coverage is not due in
@@ -11,8 +11,8 @@ kernels) and once with the compiled ones.
 Prints CPU microseconds per sample (one control step) and per physics step, and milliseconds per
 coverage evaluation.
 
-    python tools/metrics_cost.py                 # 100, 1,000 and 10,000 robots
-    python tools/metrics_cost.py 100 1000
+    python benchmarks/metrics_cost.py                 # 100, 1,000 and 10,000 robots
+    python benchmarks/metrics_cost.py 100 1000
 """
 
 from __future__ import annotations
@@ -23,11 +23,11 @@ import time
 
 import numpy as np
 
-from swarm_mj import coverage as cv
-from swarm_mj.bench import scaled_scenario
-from swarm_mj.metrics import MetricSampler
-from swarm_mj.neighbors import nearest_distance
-from swarm_mj.sim import Simulation
+from swarm_mj.geometry.neighbors import nearest_distance
+from swarm_mj.metrics import coverage as cv
+from swarm_mj.metrics.sampler import MetricSampler
+from swarm_mj.run.loop import Simulation
+from swarm_mj.studies.bench import scaled_scenario
 
 SECONDS = 0.5  # simulated before the samples are taken, s
 KEEP = 3  # samples kept from the end of the run

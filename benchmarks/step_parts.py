@@ -3,10 +3,10 @@
 Times each part of the step loop's per-physics-step work (the plant's forces, the guard, the
 contact tally) both ways on one loop state, interleaved step by step so that load on a shared
 machine slows both alike; prints CPU microseconds per physics step. The state is the packed bench
-swarm (``swarm_mj.bench.scaled_scenario(n, s, packed=True)``) after ``settle`` seconds.
+swarm (``swarm_mj.studies.bench.scaled_scenario(n, s, packed=True)``) after ``settle`` seconds.
 
-    python tools/step_parts.py            # 100, 1,000 and 10,000 robots
-    python tools/step_parts.py 100 1000
+    python benchmarks/step_parts.py            # 100, 1,000 and 10,000 robots
+    python benchmarks/step_parts.py 100 1000
 """
 
 from __future__ import annotations
@@ -14,9 +14,9 @@ from __future__ import annotations
 import sys
 import time
 
-from swarm_mj.bench import scaled_scenario
-from swarm_mj.plant_kernels import speeds_within, tally_contacts
-from swarm_mj.sim import Simulation
+from swarm_mj.plant.kernels import speeds_within, tally_contacts
+from swarm_mj.run.loop import Simulation
+from swarm_mj.studies.bench import scaled_scenario
 
 
 def measure(n: int, settle: float, reps: int) -> str:

@@ -1,12 +1,12 @@
 """The compiled control step with other RBF centres (a study of issue #13), on captured inputs.
 
-    python tools/time_centres.py 100,1000,10000 \
+    python benchmarks/time_centres.py 100,1000,10000 \
         --candidate "A:rbf_tracking_levels=[-6,0,6];rbf_width=9" [--candidate ...] [--repeats 20]
 
 Each candidate is a name and ``;``-separated ``FIELD=YAML`` overrides of ``ControllerParams``
 (applied with ``dataclasses.replace``); the defaults are always timed too, as ``base``. For each
 size and candidate the bench's scenario is run on the numpy step with that candidate's params, and
-the last control step's inputs after ``--seconds`` are captured as tools/time_control_step.py does
+the last control step's inputs after ``--seconds`` are captured as benchmarks/time_control_step.py does
 (each candidate's own weights, in the loop's layout). Then ``compiled.step(..., in_place=True)`` is
 timed with the network on (``full``) and off (``no_net``), candidates interleaved round by round
 so that load on a shared machine slows all alike: CPU time per call, the median of ``--repeats``
@@ -24,10 +24,10 @@ import numpy as np
 import yaml
 from time_control_step import median_call  # tools/ is on the path when run as a script
 
-from swarm_mj import compiled
-from swarm_mj import controller as ctl
-from swarm_mj.bench import scaled_scenario
-from swarm_mj.sim import Simulation
+from swarm_mj.law import paper as ctl
+from swarm_mj.law import paper_compiled as compiled
+from swarm_mj.run.loop import Simulation
+from swarm_mj.studies.bench import scaled_scenario
 
 
 def parse_candidate(text: str) -> tuple[str, dict[str, object]]:

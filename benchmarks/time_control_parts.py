@@ -1,14 +1,15 @@
 """The compiled control step's parts, on captured inputs, optionally against another version of it.
 
-    python tools/time_control_parts.py 100,1000,10000 [--against OLD/compiled.py] [--repeats 20]
+    python benchmarks/time_control_parts.py 100,1000,10000 [--against OLD/compiled.py] [--repeats 20]
 
-For each size, captures the bench's scenario as tools/time_control_step.py does (the last control
+For each size, captures the bench's scenario as benchmarks/time_control_step.py does (the last control
 step's inputs after ``--seconds``, weights in the loop's layout), then times ``compiled.step(...,
 in_place=True)`` in four settings of the same params: the paper law as shipped (``full``), fixed
 range mode (``fixed``), no network (``no_net``) and both (``fixed_no_net``). CPU time per call,
 the median of ``--repeats`` calls, the best of ``--rounds`` rounds. With ``--against``, that file
-(a copy of swarm_mj/compiled.py from another commit, e.g. ``git show dfe7220:swarm_mj/compiled.py >
-/tmp/old/compiled.py``) is imported as a module of its own and timed interleaved with this tree's,
+(a copy of the compiled step from another commit, e.g. ``git show dfe7220:swarm_mj/compiled.py >
+/tmp/old/compiled.py``; the layout before the subpackages, one self-contained file) is imported as a module
+of its own and timed interleaved with this tree's,
 round by round, so that load on a shared machine slows both alike.
 
 The derived parts: network = full - no_net (the no-network step still reads every weight once,
@@ -27,8 +28,8 @@ from types import ModuleType
 import numpy as np
 from time_control_step import capture, median_call  # tools/ is on the path when run as a script
 
-from swarm_mj import compiled
-from swarm_mj import controller as ctl
+from swarm_mj.law import paper as ctl
+from swarm_mj.law import paper_compiled as compiled
 
 SETTINGS = ("full", "fixed", "no_net", "fixed_no_net")
 

@@ -1,8 +1,8 @@
 """Time one control step, numpy reference against compiled, on inputs captured from a real run.
 
-    python tools/time_control_step.py 100,1000,10000 [--seconds 0.3] [--repeats 20]
+    python benchmarks/time_control_step.py 100,1000,10000 [--seconds 0.3] [--repeats 20]
 
-For each size: runs the bench's scenario (``swarm_mj.bench.scaled_scenario``) for ``--seconds`` with
+For each size: runs the bench's scenario (``swarm_mj.studies.bench.scaled_scenario``) for ``--seconds`` with
 the reference step, keeps the last control step's observation and state, then calls both steps on
 those same inputs (``in_place=True``, as the loop does) in one process and reports CPU time per
 call (the median of the repeats) and the ratio. CPU time, so that load from other processes on a
@@ -16,10 +16,10 @@ import time
 
 import numpy as np
 
-from swarm_mj import compiled
-from swarm_mj import controller as ctl
-from swarm_mj.bench import scaled_scenario
-from swarm_mj.sim import Simulation
+from swarm_mj.law import paper as ctl
+from swarm_mj.law import paper_compiled as compiled
+from swarm_mj.run.loop import Simulation
+from swarm_mj.studies.bench import scaled_scenario
 
 
 def capture(n: int, seconds: float) -> tuple:

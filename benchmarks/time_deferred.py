@@ -1,8 +1,8 @@
 """Critical path of the control step: compiled.step against compiled.step_deferred.
 
-    python tools/time_deferred.py 1000,10000 [--seconds 0.3] [--repeats 15]
+    python benchmarks/time_deferred.py 1000,10000 [--seconds 0.3] [--repeats 15]
 
-On inputs captured as in tools/time_control_step.py, the calling thread's CPU time per call
+On inputs captured as in benchmarks/time_control_step.py, the calling thread's CPU time per call
 (time.thread_time: the deferred update's worker thread is not counted, it runs beside the
 caller's physics steps), and the worker's own time per update (waited for outside the timing).
 """
@@ -15,8 +15,8 @@ import time
 import numpy as np
 from time_control_step import capture  # tools/ is on the path when run as a script
 
-from swarm_mj import compiled
-from swarm_mj import controller as ctl
+from swarm_mj.law import paper as ctl
+from swarm_mj.law import paper_compiled as compiled
 
 
 def main() -> None:

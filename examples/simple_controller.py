@@ -1,7 +1,7 @@
 """A plain swarm law for swarm_mj: region attraction + repulsion + velocity consensus, in numpy."""
 import numpy as np
 
-from swarm_mj import regions
+from swarm_mj.geometry import regions
 
 
 class SimpleController:

@@ -1,8 +1,9 @@
 """numba's on-disk cache for swarm_mj's kernels, stamped with every kernel file's content.
 
 numba keys a cached kernel by the content of the one file that defines it. swarm_mj's kernels call
-helpers of other files (the metrics' kernel inlines :mod:`swarm_mj.compiled`'s region tests and
-:mod:`swarm_mj.plant_kernels`' f_i), and numba compiles those into the caller's machine code: after
+helpers of other files (the law's and the metrics' kernels inline :mod:`swarm_mj.geometry.kernels`'
+region tests and :mod:`swarm_mj.plant.kernels`' f_i), and numba compiles those into the caller's
+machine code: after
 an edit (or an upgrade) of the helper's file alone, the caller's cache would still load, with the
 old helper inside. Here the cache locators that numba tries (a ``NUMBA_CACHE_DIR``, the package's
 ``__pycache__``, the user-wide cache) get a stamp that adds a digest of every file in
@@ -24,7 +25,8 @@ from typing import Any
 
 HERE = Path(__file__).resolve().parent
 # Every file with cached kernels, and every file whose njit helpers they call.
-KERNEL_FILES = ("compiled.py", "plant_kernels.py", "metric_kernels.py")
+KERNEL_FILES = ("geometry/kernels.py", "law/paper_kernels.py", "plant/kernels.py",
+                "metrics/kernels.py")  # relative to HERE
 
 
 def kernels_digest(folder: Path = HERE) -> str:
@@ -45,13 +47,13 @@ def _stamped(base: type) -> type:
     """``base`` (one of numba's file-backed locators) for swarm_mj's kernel files only, with the
     digest in its stamp."""
 
-    class Stamped(base):  # type: ignore[misc, valid-type]
+    class Stamped(base):  # type: ignore[misc]
         def get_source_stamp(self) -> Any:
             return (super().get_source_stamp(), "swarm_mj-kernels", DIGEST)
 
         @classmethod
         def from_function(cls, py_func: Any, py_file: str) -> Any:
-            if Path(py_file).resolve().parent != HERE:
+            if HERE not in Path(py_file).resolve().parents:
                 return None  # another package's kernel: numba's own locators
             return super().from_function(py_func, py_file)
 

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from swarm_mj import controller as ctl
-from swarm_mj import regions
+from swarm_mj.geometry import regions
+from swarm_mj.law import paper as ctl
 
 
 def chase(params, step, rate=1.7, seconds=2.5, dt=0.01):

@@ -13,8 +13,9 @@ def compiled_kernels_cached():
     (signals, memory) then find numba's cache warm instead of compiling for seconds inside them."""
     import numpy as np
 
-    from swarm_mj import compiled, regions
-    from swarm_mj import controller as ctl
+    from swarm_mj.geometry import regions
+    from swarm_mj.law import paper as ctl
+    from swarm_mj.law import paper_compiled as compiled
 
     params = ctl.ControllerParams()
     p = np.array([[0.0, 0.0], [1.0, 0.0]])

@@ -24,14 +24,16 @@ import pytest
 import yaml
 from shipped import SHIPPED
 
-from swarm_mj import config
-from swarm_mj.cli import main
-from swarm_mj.config import ScenarioError, estimate_memory, field_bound, load_scenario, parse_scenario
-from swarm_mj.controller import ControllerParams
-from swarm_mj.inputs import LIMITS
+from swarm_mj.cli.commands import main
+from swarm_mj.files.inputs import LIMITS
+from swarm_mj.law.params import ControllerParams
+from swarm_mj.scenario import schema as config
+from swarm_mj.scenario.budget import estimate_memory
+from swarm_mj.scenario.load import load_scenario, parse_scenario
+from swarm_mj.scenario.schema import ScenarioError, field_bound
 
 ROOT = Path(__file__).resolve().parent.parent
-CORPUS = ROOT / "tests" / "bad_scenarios"
+CORPUS = ROOT / "tests" / "scenario" / "bad_scenarios"
 SECONDS = 10.0  # each case must be refused within this
 MEMORY_MB = 500.0  # and within this peak memory (measured on the subprocess sample)
 
@@ -371,12 +373,12 @@ def test_there_are_at_least_60_bad_command_lines():
 @pytest.mark.parametrize("template, needle", BAD_COMMAND_LINES,
                          ids=[t[:60] or "(none)" for t, _ in BAD_COMMAND_LINES])
 def test_bad_command_line_is_refused_before_any_run(template, needle, inputs, capsys, monkeypatch):
-    import swarm_mj.sim
+    import swarm_mj.run.loop
 
     def no_run(*args, **kwargs):
         raise AssertionError("a simulation started")
 
-    monkeypatch.setattr(swarm_mj.sim.Simulation, "run", no_run)
+    monkeypatch.setattr(swarm_mj.run.loop.Simulation, "run", no_run)
     code, err, seconds = _cli(_argv(template, inputs), capsys)
     _assert_refused(code, err, _fill(needle, inputs), seconds)
 
@@ -506,10 +508,11 @@ def test_the_shipped_scenarios_are_within_every_limit():
 
 _MEASURE = """
 import sys
-from swarm_mj.config import parse_scenario, estimate_memory
-from swarm_mj.sim import run_scenario
+from swarm_mj.scenario.load import parse_scenario
+from swarm_mj.scenario.budget import estimate_memory
+from swarm_mj.run.loop import run_scenario
 sc = parse_scenario(sys.stdin.read(), "m.yaml")
-# numba itself is imported before the baseline (swarm_mj.sim imports it), as mujoco is; loading
+# numba itself is imported before the baseline (swarm_mj.run.loop imports it), as mujoco is; loading
 # the kernels' cached machine code is part of the run, and of the estimate ("compiled kernels")
 def status(key):  # kB; VmHWM is this program's peak (ru_maxrss would include the forking parent's)
     with open("/proc/self/status") as fh:
@@ -569,7 +572,7 @@ def test_memory_estimate_parts_scale_as_stated():
 
 _PEAK = """
 import sys
-from swarm_mj.cli import main
+from swarm_mj.cli.commands import main
 try:
     code = main(sys.argv[1:])
 except SystemExit as exc:

@@ -7,7 +7,11 @@ import shutil
 
 from numba.core.caching import _CacheLocator
 
-from swarm_mj import _jit_cache, compiled, metric_kernels, plant_kernels
+from swarm_mj import _jit_cache
+from swarm_mj.geometry import kernels as geometry_kernels
+from swarm_mj.law import paper_kernels
+from swarm_mj.metrics import kernels as metric_kernels
+from swarm_mj.plant import kernels as plant_kernels
 
 
 def _locator(dispatcher) -> _CacheLocator:
@@ -16,7 +20,8 @@ def _locator(dispatcher) -> _CacheLocator:
 
 def test_every_kernel_module_uses_the_stamped_locator():
     assert _jit_cache.INSTALLED
-    for kernel in (compiled._inside, plant_kernels.speeds_within, metric_kernels.per_sample):
+    for kernel in (geometry_kernels.inside_region, paper_kernels.step_kernel, plant_kernels.speeds_within,
+                   metric_kernels.per_sample):
         locator = _locator(kernel)
         assert type(locator).__name__.startswith("SwarmMj"), type(locator)
         stamp = locator.get_source_stamp()
@@ -25,6 +30,7 @@ def test_every_kernel_module_uses_the_stamped_locator():
 
 def test_the_digest_changes_when_any_kernel_file_changes(tmp_path):
     for name in _jit_cache.KERNEL_FILES:
+        (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
         shutil.copy(_jit_cache.HERE / name, tmp_path / name)
     base = _jit_cache.kernels_digest(tmp_path)
     assert base == _jit_cache.DIGEST

@@ -7,8 +7,9 @@ import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from swarm_mj import ScenarioError, parse_scenario, regions
-from swarm_mj import controller as ctl
+from swarm_mj import ScenarioError, parse_scenario
+from swarm_mj.geometry import regions
+from swarm_mj.law import paper as ctl
 
 lengths = st.floats(0.5, 20.0)
 

@@ -12,9 +12,9 @@ import pytest
 from shipped import shipped_params
 
 from swarm_mj import load_scenario, run_scenario
-from swarm_mj.cli import main
-from swarm_mj.expectations import parse_expectation
-from swarm_mj.model import build_spec
+from swarm_mj.cli.commands import main
+from swarm_mj.scenario.expectations import parse_expectation
+from swarm_mj.world.model import build_spec
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -67,7 +67,7 @@ def test_narrow_space_reproduces_paper_figure_1(dynamics):
 def test_shapes_fills_each_compound_shape_at_its_checkpoint():
     """circle -> crescent -> heart -> car (seed 0, contact): every coverage check at t = 10, 20, 30
     and 40 s holds, no contact after t = 5 s, and the robots are inside each region's own outline."""
-    from swarm_mj import regions
+    from swarm_mj.geometry import regions
 
     result = run_scenario(load_scenario(ROOT / "scenarios" / "shapes.yaml"), dynamics="contact")
     failed = [c.expectation.text for c in result.checks if c.verdict == "FAIL"]
@@ -166,8 +166,8 @@ def test_narrow_space_10k_starts_within_its_memory_and_keeps_a_sample_every_0_25
     """narrow_space_10k's first second: 10,000 robots step, no robot starts inside another or a
     wall, and the run keeps one sample per 0.25 s (every 25th control step), which is what lets
     its 460 s fit in memory."""
-    from swarm_mj.config import estimate_memory
-    from swarm_mj.inputs import LIMITS
+    from swarm_mj.files.inputs import LIMITS
+    from swarm_mj.scenario.budget import estimate_memory
 
     sc = load_scenario("narrow_space_10k")
     assert sc.robots.count == 10_000

@@ -31,11 +31,11 @@ ROOT = Path(__file__).resolve().parent.parent
 
 # module -> the test files that hold it to an independent reference (fast tests only)
 MODULES: dict[str, list[str]] = {
-    "plant": ["tests/test_plant.py"],
-    "expectations": ["tests/test_expectations.py", "tests/test_config.py"],
-    "regions": ["tests/test_regions.py", "tests/test_properties.py", "tests/test_events.py"],
-    "controller": ["tests/test_controller.py", "tests/test_properties.py", "tests/test_events.py"],
-    "coverage": ["tests/test_coverage.py"],
+    "plant": ["tests/plant/test_forces.py"],
+    "expectations": ["tests/scenario/test_expectations.py", "tests/scenario/test_load.py"],
+    "regions": ["tests/geometry/test_regions.py", "tests/test_properties.py", "tests/world/test_events.py"],
+    "controller": ["tests/law/test_paper.py", "tests/test_properties.py", "tests/world/test_events.py"],
+    "coverage": ["tests/metrics/test_coverage.py"],
 }
 
 MUTMUT_SECTION = """

@@ -21,9 +21,9 @@ import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 
 from swarm_mj import load_scenario  # noqa: E402
-from swarm_mj.figure import region_boundaries  # noqa: E402
-from swarm_mj.model import OFFSCREEN_SIZE  # noqa: E402
-from swarm_mj.sim import Simulation  # noqa: E402
+from swarm_mj.outputs.figure import region_boundaries  # noqa: E402
+from swarm_mj.run.loop import Simulation  # noqa: E402
+from swarm_mj.world.model import OFFSCREEN_SIZE  # noqa: E402
 
 REGION_RGBA = np.array([1.0, 0.85, 0.2, 1.0], dtype=np.float32)  # amber, as the recording's p_r
 BOUNDARY_DOTS = 160

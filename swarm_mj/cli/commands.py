@@ -10,7 +10,6 @@ import csv
 import importlib.util
 import json
 import math
-import os
 import re
 import signal
 import sys
@@ -21,338 +20,26 @@ from pathlib import Path
 from types import FrameType
 from typing import TYPE_CHECKING, Any
 
-from swarm_mj.atomic import OutputsNotWritten, output_problem, reason, write_text
-from swarm_mj.config import (
-    MAX_PANELS,
-    SCENARIO_DIR,
-    Scenario,
-    ScenarioError,
-    check_run,
-    load_scenario,
-    parse_scenario,
-    scenario_path,
-)
-from swarm_mj.control_api import load_controller
-from swarm_mj.inputs import LIMITS, InputError, check_regular, clip
-from swarm_mj.progress import Progress
+from swarm_mj.cli.parser import build_parser
+from swarm_mj.cli.progress import Progress
+from swarm_mj.files.atomic import OutputsNotWritten, output_problem, reason, write_text
+from swarm_mj.files.inputs import LIMITS, InputError, check_regular, clip
+from swarm_mj.law.registry import load_controller
+from swarm_mj.scenario.load import check_run, load_scenario, parse_scenario
+from swarm_mj.scenario.registry import SCENARIO_DIR, scenario_path
+from swarm_mj.scenario.schema import Scenario, ScenarioError
+from swarm_mj.types import EXIT_BAD_INPUT, EXIT_FAILED, EXIT_OK
 
 if TYPE_CHECKING:
-    from swarm_mj.controller import ControllerParams
-    from swarm_mj.sim import ProgressFn, RunResult
+    from swarm_mj.law.params import ControllerParams
+    from swarm_mj.run.loop import ProgressFn, RunResult
+
 
 # Seconds of wall time between progress reports of one run: often for a bar, rarely for logs.
 BAR_EVERY, LINE_EVERY = 0.2, 2.0
 
-EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
-
-
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> None:  # argparse prints usage and exits 2; keep it one line
-        self.exit(EXIT_BAD_INPUT, f"swarm-mj: error: {message} (see --help)\n")
-
-
-STEPS = ("compiled", "numpy", "deferred")  # swarm_mj.sim.STEPS (sim imports mujoco; the CLI imports it late)
-STEP_HELP = ("the control step: compiled (numba, the default), numpy (the readable reference, "
-             "swarm_mj.controller), or deferred (compiled, with the weight update on a second thread "
-             "beside the physics steps); the same law and the same numbers to rounding")
-
-
-def _parser() -> argparse.ArgumentParser:
-    p = _Parser(
-        prog="swarm-mj",
-        description="Region-based shape control of a robot swarm with an adaptive RBF network "
-        "(Lan et al. 2018), simulated in MuJoCo. SCENARIO is a YAML file or the name of a "
-        f"shipped scenario in {SCENARIO_DIR.name}/ (see 'swarm-mj list').",
-        epilog="Limits on what an input may ask for, each raised by its environment variable: "
-        + ", ".join(f"{limit.env} ({limit.default} {limit.unit})" for limit in LIMITS.values()) + ".",
-    )
-    p.add_argument("--debug", action="store_true", help="show Python tracebacks on errors")
-    p.add_argument("--version", action="version", version=_version(),
-                   help="print swarm_mj's version and those of mujoco, rerun-sdk and numpy")
-    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=_Parser)
-
-    run = sub.add_parser("run", help="run a scenario, check its expectations, print a summary",
-                         description="Run a scenario in MuJoCo, print a summary table of its "
-                         "expectations and exit 1 if one fails or the run diverges.")
-    run.add_argument("scenario", metavar="SCENARIO")
-    run.add_argument("--dynamics", choices=["contact", "ideal"],
-                     help="contact: robots and walls touch; ideal: contacts disabled (default: the "
-                     "scenario's simulation.dynamics)")
-    run.add_argument("--seed", type=_seed, help="seed of the initial state (default: the scenario's)")
-    run.add_argument("--seeds", type=_seed_list, metavar="LIST",
-                     help="run several seeds, e.g. 0-9 or 0,4,7, and print one row per seed")
-    run.add_argument("--duration", type=_seconds, help="simulated seconds (default: the scenario's)")
-    run.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", dest="overrides",
-                     help="override a scenario value, e.g. --set controller.network=false (repeatable)")
-    run.add_argument("--controller", metavar="NAME|MODULE:CLASS", default=None,
-                     help="the control law: paper (default), cheah2009, or package.module:Class "
-                     "(a class with reset(n_robots, robot, dt) and step(sensed, dt) -> forces; see "
-                     "swarm_mj/control_api.py)")
-    run.add_argument("--summary", type=Path, metavar="FILE", help="write a JSON summary here")
-    run.add_argument("--rrd", type=Path, metavar="FILE.rrd",
-                     help="write a rerun recording (headless); open it later with 'rerun FILE.rrd'")
-    run.add_argument("--record-every", type=_positive_int, default=1, metavar="K",
-                     help="record every K-th control step in the .rrd (default: 1, every step)")
-    run.add_argument("--figure", type=Path, metavar="FILE.png",
-                     help="draw a paper-style figure (4 panels; needs the 'plot' extra)")
-    run.add_argument("--panel-times", type=_float_list, metavar="T1,T2,..",
-                     help="times of the figure's panels, s (default: the scenario's figure_times)")
-    run.add_argument("--video", type=Path, metavar="FILE.mp4",
-                     help="write a short top-down video (needs the 'video' extra)")
-    run.add_argument("--video-view", choices=["follow", "world"], default="follow",
-                     help="follow: centred on the reference point, robots at a readable size "
-                     "(default); world: fixed bounds holding the whole run, walls still")
-    run.add_argument("--save", type=Path, metavar="FILE.npz",
-                     help="save the raw arrays (positions, velocities, region, metrics) for later figures")
-    run.add_argument("--quiet", action="store_true", help="no progress on stderr")
-    run.add_argument("--step", choices=STEPS, default="compiled", help=STEP_HELP)
-
-    fig = sub.add_parser("figure", help="draw a paper-style figure from a saved run (--save)",
-                         description="Redraw the four-panel figure from a run saved with --save.")
-    fig.add_argument("saved", type=Path, metavar="RUN.npz")
-    fig.add_argument("-o", "--output", type=Path, required=True, metavar="FILE.png")
-    fig.add_argument("--panel-times", type=_float_list, metavar="T1,T2,..",
-                     help="times of the panels, s (default: the scenario's figure_times, as run --figure "
-                          "draws them; four evenly spaced where the file holds none)")
-
-    model = sub.add_parser("model", help="write a scenario's generated MJCF model",
-                           description="Write the MJCF that swarm_mj builds for a scenario.")
-    model.add_argument("scenario", metavar="SCENARIO")
-    model.add_argument("-o", "--output", type=Path, required=True, metavar="FILE.xml")
-
-    val = sub.add_parser("validate", help="check scenario files without running them",
-                         description="Load each scenario strictly and build its model.")
-    val.add_argument("scenarios", nargs="+", metavar="SCENARIO")
-
-    sub.add_parser("list", help="list the shipped scenarios", description="List shipped scenarios.")
-
-    cmp = sub.add_parser("compare", help="contact-aware against idealised dynamics, seed by seed",
-                         description="Run each seed in both dynamics from the same initial state, "
-                         "controller and disturbance; print a table (mean ± spread over seeds and the "
-                         "difference) and write table.csv, table.json, compare.rrd (first seed, both "
-                         "runs side by side) and metrics.png into --out.")
-    cmp.add_argument("scenario", metavar="SCENARIO")
-    cmp.add_argument("--seeds", type=_seed_list, default=[0], metavar="LIST", help="e.g. 0-9 (default: 0)")
-    cmp.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", dest="overrides",
-                     help="override a scenario value (repeatable)")
-    cmp.add_argument("--controller", metavar="NAME|MODULE:CLASS", default=None,
-                     help="the law of a dynamics comparison (default: paper)")
-    cmp.add_argument("--controllers", metavar="LIST", default=None,
-                     help="instead: controller against controller, e.g. paper,cheah2009 (names or "
-                     "package.module:Class), in each of --dynamics; writes table.csv and table.json")
-    cmp.add_argument("--dynamics", default="contact,ideal", metavar="LIST",
-                     help="with --controllers: contact, ideal or contact,ideal (default: both)")
-    cmp.add_argument("--out", type=Path, default=Path("compare_out"), metavar="DIR",
-                     help="output folder (default: compare_out)")
-    cmp.add_argument("--record-every", type=_positive_int, default=1, metavar="K",
-                     help="record every K-th control step in compare.rrd")
-    cmp.add_argument("--quiet", action="store_true", help="no progress on stderr")
-    cmp.add_argument("--step", choices=STEPS, default="compiled", help=STEP_HELP)
-
-    sw = sub.add_parser("sweep", help="Cartesian product of parameter values x seeds x dynamics -> CSV",
-                        description="Run every combination of --set values, seeds and dynamics in "
-                        "parallel (worker processes, or Ray tasks with --ray), one CSV row per run; "
-                        "rerunning the same command skips rows already in --out. With --summarize, "
-                        "print pass rates and mean ± spread per parameter value of a finished CSV.")
-    sw.add_argument("scenario", metavar="SCENARIO", nargs="?")
-    sw.add_argument("--seeds", type=_seed_list, default=[0], metavar="LIST", help="e.g. 0-99")
-    sw.add_argument("--set", action="append", default=[], metavar="KEY=V1,V2,...", dest="grid",
-                    help="a parameter and its values, e.g. controller.k_v=1.0,1.3,2.0 (repeatable)")
-    sw.add_argument("--dynamics", default="contact", metavar="LIST",
-                    help="contact, ideal or contact,ideal (default: contact)")
-    sw.add_argument("--workers", type=_workers, default=os.cpu_count() or 1, metavar="N",
-                    help=f"worker processes, 1 to {MAX_WORKERS} (default: the number of CPUs)")
-    sw.add_argument("--ray", metavar="ADDRESS", nargs="?", const="local",
-                    help="run as Ray tasks: on the cluster at ADDRESS (e.g. ray://head:10001 or "
-                    "auto), or on a local Ray instance without an address (needs the 'ray' extra)")
-    sw.add_argument("--out", type=Path, default=Path("sweep.csv"), metavar="FILE.csv")
-    sw.add_argument("--summarize", type=Path, metavar="FILE.csv", help="summarize a sweep's CSV")
-    sw.add_argument("--metric", default="inside_fraction", help="metric to summarize (final value)")
-    sw.add_argument("--plot", type=Path, metavar="FILE.png", help="with --summarize: plot --metric")
-    sw.add_argument("--plot-param", metavar="KEY", help="parameter on the plot's x axis")
-    sw.add_argument("--quiet", action="store_true", help="no progress on stderr")
-    sw.add_argument("--step", choices=STEPS, default="compiled", help=STEP_HELP)
-
-    bench = sub.add_parser("bench", help="cost of the step loop over MuJoCo's bare mj_step",
-                           description="Measure, per physics step and for each robot count, the bare "
-                           "mj_step floor (timed in the loop, on a copy of its state, in CPU time), the "
-                           "whole loop and its parts, and recording; print ratios to the floor and the "
-                           "real-time factor, and write JSON with the machine and versions. The window "
-                           "ends at the run's last physics step; what a run costs once at its end (the "
-                           "last sample, the result, the checks) is reported apart, in ms per run.")
-    bench.add_argument("--robots", type=_count_list, default=[100, 1000], metavar="LIST",
-                       help="robot counts, e.g. 100,1000,10000 (default: 100,1000)")
-    bench.add_argument("--seconds", type=_bench_seconds, default=2.0,
-                       help="simulated seconds of the timed window (default 2.0: a run evaluates "
-                            "coverage every 2 s, so the window holds it at a run's own rate; at most "
-                            f"{MAX_BENCH_SECONDS:g})")
-    bench.add_argument("--repeats", type=_repeats, default=3,
-                       help=f"repeats per size, 1 to {MAX_REPEATS} (medians are reported)")
-    bench.add_argument("--warmup", type=_bench_seconds, default=1.0,
-                       help="simulated seconds run before the timed window, untimed (default 1.0: "
-                            "past start-up and the robots' first second)")
-    bench.add_argument("--packed", action="store_true",
-                       help="a crowd in contact (1 to 2 contacts per robot: a hexagonal lattice 1 mm "
-                            "closer than the robots' diameter, at rest, without the paper's f_i, its "
-                            "robots outside yielding at every distance: controller.apf_yield_clearance "
-                            "0) instead of the spread narrow-space start (no contacts)")
-    bench.add_argument("--set", action="append", default=[], metavar="controller.KEY=VALUE",
-                       dest="overrides",
-                       help="replace one of the law's parameters (repeatable; the controller section's "
-                            "keys, as in a scenario file), e.g. controller.rbf_width=9")
-    bench.add_argument("--out", type=Path, default=Path("bench.json"), metavar="FILE.json")
-    bench.add_argument("--solvers", action="store_true",
-                       help="instead: physics cost of CG and Newton in a jammed crowd (400 robots, "
-                            "about 120 contacts), frictionless and with friction 0.5")
-
-    again = sub.add_parser("rerun-from", help="repeat a run from its --summary JSON and compare",
-                           description="Repeat the run(s) a summary describes (scenario text, seed, "
-                           "dynamics, duration, --set overrides) and check the final metrics match.")
-    again.add_argument("summary_file", type=Path, metavar="SUMMARY.json")
-    return p
-
-
-def _version() -> str:
-    from importlib import metadata
-
-    from swarm_mj import __version__
-
-    def installed(name: str) -> str:
-        try:
-            return metadata.version(name)
-        except metadata.PackageNotFoundError:
-            return "not installed"
-
-    deps = ", ".join(f"{name} {installed(name)}" for name in ("mujoco", "rerun-sdk", "numpy"))
-    return f"swarm-mj {__version__} ({deps})"
-
-
-MAX_SEED = 2**63 - 1  # seeds are stored as int64 (npz, summaries)
-MAX_WORKERS = 256
-MAX_BENCH_SECONDS = 1000.0
-MAX_REPEATS = 100
-MAX_SIZES = 32  # robot counts in one bench
 SWEEP_COLUMNS = ("seed", "dynamics", "passed")  # what --summarize reads from every sweep CSV
 
-
-def _ranges(text: str, what: str, example: str) -> list[tuple[int, int]]:
-    """``0-9,12`` -> [(0, 9), (12, 12)], without building the list (``0-999999999`` is cheap)."""
-    ranges = []
-    for part in text.split(","):
-        m = re.fullmatch(r"\s*([0-9]{1,30})\s*(?:-\s*([0-9]{1,30})\s*)?", part)
-        if not m:
-            raise argparse.ArgumentTypeError(f"{clip(text, 60)!r} is not a {what} like {example}")
-        lo = int(m[1])
-        hi = int(m[2]) if m[2] is not None else lo
-        if hi < lo:
-            raise argparse.ArgumentTypeError(f"{clip(part.strip(), 60)!r}: the range runs backwards")
-        ranges.append((lo, hi))
-    return ranges
-
-
-def _seed_list(text: str) -> list[int]:
-    try:
-        return _seeds(text)
-    except InputError as err:  # a limit variable set wrong; argparse would hide the message
-        raise argparse.ArgumentTypeError(str(err)) from None
-
-
-def _seeds(text: str) -> list[int]:
-    ranges = _ranges(text, "seed list", "0-9 or 1,3,5")
-    if max(hi for _, hi in ranges) > MAX_SEED:
-        raise argparse.ArgumentTypeError(f"{clip(text, 60)!r}: seeds must be in [0, 2**63 - 1]")
-    total = sum(hi - lo + 1 for lo, hi in ranges)
-    runs = LIMITS["runs"]
-    if runs.exceeded(total):
-        raise argparse.ArgumentTypeError(runs.refusal(f"{clip(text, 60)!r} names {total} seeds"))
-    return [seed for lo, hi in ranges for seed in range(lo, hi + 1)]
-
-
-def _count_list(text: str) -> list[int]:
-    try:
-        return _counts(text)
-    except InputError as err:
-        raise argparse.ArgumentTypeError(str(err)) from None
-
-
-def _counts(text: str) -> list[int]:
-    ranges = _ranges(text, "list of robot counts", "100,1000")
-    if any(lo != hi for lo, hi in ranges):
-        raise argparse.ArgumentTypeError(f"{clip(text, 60)!r}: give robot counts one by one, e.g. 100,1000")
-    if len(ranges) > MAX_SIZES:
-        raise argparse.ArgumentTypeError(f"{len(ranges)} robot counts; at most {MAX_SIZES}")
-    robots = LIMITS["robots"]
-    for n, _ in ranges:
-        if n < 1:
-            raise argparse.ArgumentTypeError(f"{n}: a robot count must be >= 1")
-        if robots.exceeded(n):
-            raise argparse.ArgumentTypeError(robots.refusal(f"{n} robots"))
-    return [n for n, _ in ranges]
-
-
-def _integer(text: str, lo: int, hi: int, what: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{clip(text, 40)!r} is not an integer") from None
-    if not lo <= value <= hi:
-        raise argparse.ArgumentTypeError(f"{clip(text, 40)} must be {what}")
-    return value
-
-
-def _seed(text: str) -> int:
-    return _integer(text, 0, MAX_SEED, "an integer in [0, 2**63 - 1]")
-
-
-def _positive_int(text: str) -> int:
-    return _integer(text, 1, 2**31 - 1, ">= 1")
-
-
-def _workers(text: str) -> int:
-    return _integer(text, 1, MAX_WORKERS, f"in [1, {MAX_WORKERS}]")
-
-
-def _repeats(text: str) -> int:
-    return _integer(text, 1, MAX_REPEATS, f"in [1, {MAX_REPEATS}]")
-
-
-def _number(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{clip(text, 40)!r} is not a number") from None
-    if not math.isfinite(value):
-        raise argparse.ArgumentTypeError(f"{clip(text, 40)} must be a finite number")
-    return value
-
-
-def _seconds(text: str) -> float:
-    value = _number(text)
-    if value <= 0:
-        raise argparse.ArgumentTypeError(f"{clip(text, 40)} must be a positive number of seconds")
-    return value
-
-
-def _bench_seconds(text: str) -> float:
-    value = _seconds(text)
-    if value > MAX_BENCH_SECONDS:
-        raise argparse.ArgumentTypeError(f"{clip(text, 40)} must be at most {MAX_BENCH_SECONDS:g} s")
-    return value
-
-
-def _float_list(text: str) -> list[float]:
-    times = []
-    for part in text.split(","):
-        try:
-            times.append(float(part))
-        except ValueError:
-            raise argparse.ArgumentTypeError(
-                f"{clip(text, 60)!r} is not a list of seconds like 10,20,30") from None
-    if any(not math.isfinite(t) or t < 0 for t in times):
-        raise argparse.ArgumentTypeError(f"{clip(text, 60)!r}: times must be finite and >= 0 s")
-    if len(times) > MAX_PANELS:
-        raise argparse.ArgumentTypeError(f"{len(times)} times; a figure has at most {MAX_PANELS} panels")
-    return times
 
 
 def _run_progress(name: str, dynamics: str, duration: float) -> tuple[Progress, ProgressFn]:
@@ -374,7 +61,7 @@ def _write_json(path: Path, doc: object) -> None:
 
 def _panel_times(asked: list[float] | None, run: Any) -> list[float] | None:
     """The figure's panel times: those asked for, else the scenario's ``figure_times`` that the run
-    (a :class:`~swarm_mj.sim.RunResult` or a saved one) reached, else None (four evenly spaced)."""
+    (a :class:`~swarm_mj.run.loop.RunResult` or a saved one) reached, else None (four evenly spaced)."""
     if asked:
         return asked
     end = float(run.times[-1]) if len(run.times) else 0.0  # a shortened run draws what it has
@@ -436,7 +123,7 @@ def cmd_run(args: argparse.Namespace) -> int:
 
 def _run_seeds(args: argparse.Namespace, scenario: Scenario) -> int:
     """One row per seed: the observed value of every check; exit 1 if any seed fails."""
-    from swarm_mj.sim import run_scenario
+    from swarm_mj.run.loop import run_scenario
 
     bar = None if args.quiet else Progress(f"{scenario.name} seeds", len(args.seeds), "seeds")
     done: list[tuple[dict[str, object], list[str]]] = []  # (summary, table row) of each seed run
@@ -486,7 +173,7 @@ def _run_seeds(args: argparse.Namespace, scenario: Scenario) -> int:
 
 
 def _run_one(args: argparse.Namespace, scenario: Scenario) -> int:
-    from swarm_mj.sim import Simulation
+    from swarm_mj.run.loop import Simulation
 
     sim = Simulation(scenario, dynamics=args.dynamics, seed=args.seed, duration=args.duration,
                      step=args.step, controller=_controller(args.controller))
@@ -542,7 +229,7 @@ def _summary(result: RunResult, args: argparse.Namespace) -> dict[str, object]:
 
 
 def cmd_compare(args: argparse.Namespace) -> int:
-    from swarm_mj.compare import compare, format_table, write_outputs
+    from swarm_mj.studies.compare import compare, format_table, write_outputs
 
     scenario = load_scenario(scenario_path(args.scenario), _overrides(args.overrides))
     if args.controllers is not None:
@@ -604,7 +291,11 @@ def _report_outputs(write: Callable[[], list[Path]], out: Path) -> int:
 
 def _compare_controllers(args: argparse.Namespace, scenario: Scenario) -> int:
     """``compare --controllers A,B``: the same table, law against law, in each dynamics."""
-    from swarm_mj.compare import compare_controllers, format_controller_table, write_controller_outputs
+    from swarm_mj.studies.compare import (
+        compare_controllers,
+        format_controller_table,
+        write_controller_outputs,
+    )
 
     names = [c.strip() for c in args.controllers.split(",") if c.strip()]
     if len(names) < 2 or len(set(names)) != len(names):
@@ -632,7 +323,7 @@ def _compare_controllers(args: argparse.Namespace, scenario: Scenario) -> int:
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    from swarm_mj.sweep import parse_grid, summarize, sweep
+    from swarm_mj.studies.sweep import parse_grid, summarize, sweep
 
     if args.summarize:
         _check_outputs(("--plot", args.plot))
@@ -689,21 +380,21 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 def _bench_controller(overrides: dict[str, str], packed: bool) -> ControllerParams | None:
     """The law's parameters that ``bench --set`` asks for (None: the bench scenario's own). The bench
     builds its own scenario, so only the controller section's keys apply; with ``packed`` they
-    apply over the packed law (its yield clearance, :data:`swarm_mj.bench.PACKED_YIELD_CLEARANCE`)."""
+    apply over the packed law (its yield clearance, :data:`swarm_mj.studies.bench.PACKED_YIELD_CLEARANCE`)."""
     if not overrides:
         return None
     for key in overrides:
         if not key.startswith("controller."):
             raise ScenarioError(f"bench --set {clip(key, 60)}: only controller.KEY=VALUE applies (the "
                                 "bench builds its own swarm, start and region)")
-    from swarm_mj.bench import PACKED_YIELD_CLEARANCE
+    from swarm_mj.studies.bench import PACKED_YIELD_CLEARANCE
 
     base = f"controller: {{apf_yield_clearance: {PACKED_YIELD_CLEARANCE!r}}}" if packed else "controller: {}"
     return parse_scenario(base, "bench --set", overrides).controller
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    from swarm_mj.bench import format_bench, run_bench, solver_jam, write_bench
+    from swarm_mj.studies.bench import format_bench, run_bench, solver_jam, write_bench
 
     if args.solvers:
         for row in solver_jam():
@@ -731,8 +422,8 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
 def cmd_rerun_from(args: argparse.Namespace) -> int:
     """Repeat a run from its JSON summary alone and check that it gives the same final metrics."""
-    from swarm_mj.config import load_summary
-    from swarm_mj.sim import run_scenario
+    from swarm_mj.run.loop import run_scenario
+    from swarm_mj.scenario.summary import load_summary
 
     runs = load_summary(args.summary_file)  # every entry validated before the first run
     same = 0
@@ -757,22 +448,22 @@ def _write_outputs(args: argparse.Namespace, result: RunResult) -> bool:
     output on its own: one that fails (a full disk) is reported in one line and the others are
     still written. Returns whether all were written."""
     def save(path: Path) -> Path:
-        from swarm_mj.arrays import save_run
+        from swarm_mj.outputs.arrays import save_run
 
         return save_run(result, path)
 
     def rrd(path: Path) -> Path:
-        from swarm_mj.record import write_rrd  # imports rerun: only when asked for
+        from swarm_mj.outputs.record import write_rrd  # imports rerun: only when asked for
 
         return write_rrd(result, path, args.record_every)
 
     def figure(path: Path) -> Path:
-        from swarm_mj.figure import draw_figure
+        from swarm_mj.outputs.figure import draw_figure
 
         return draw_figure(result, path, times)
 
     def video(path: Path) -> Path:
-        from swarm_mj.video import write_video
+        from swarm_mj.outputs.video import write_video
 
         return write_video(result, path, view=args.video_view)
 
@@ -799,8 +490,8 @@ def _write_outputs(args: argparse.Namespace, result: RunResult) -> bool:
 
 
 def cmd_figure(args: argparse.Namespace) -> int:
-    from swarm_mj.arrays import load_run
-    from swarm_mj.figure import draw_figure
+    from swarm_mj.outputs.arrays import load_run
+    from swarm_mj.outputs.figure import draw_figure
 
     _check_saved_run(args.saved)
     _check_outputs(("-o", args.output))
@@ -866,7 +557,7 @@ def _summarize(args: argparse.Namespace, summarize: Callable[..., str]) -> str:
 
 
 def cmd_model(args: argparse.Namespace) -> int:
-    from swarm_mj.model import write_model
+    from swarm_mj.world.model import write_model
 
     scenario = load_scenario(scenario_path(args.scenario))
     _check_outputs(("-o", args.output))
@@ -880,7 +571,7 @@ def cmd_model(args: argparse.Namespace) -> int:
 
 
 def cmd_validate(args: argparse.Namespace) -> int:
-    from swarm_mj.model import build_spec
+    from swarm_mj.world.model import build_spec
 
     for name in args.scenarios:
         scenario = load_scenario(scenario_path(name))
@@ -900,7 +591,7 @@ def cmd_list(args: argparse.Namespace) -> int:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    args = _parser().parse_args(argv)
+    args = build_parser().parse_args(argv)
     handlers = {"run": cmd_run, "model": cmd_model, "validate": cmd_validate, "list": cmd_list,
                 "figure": cmd_figure, "rerun-from": cmd_rerun_from, "compare": cmd_compare,
                 "bench": cmd_bench, "sweep": cmd_sweep}

@@ -21,6 +21,7 @@ import math
 import os
 import reprlib
 import stat
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -113,7 +114,7 @@ class Bound:
         inf_ok: +inf is allowed too (it means "no bound").
         unit: Unit for messages, with a leading space (" m").
         allowed: Replaces the generated "must be ..." text when given.
-        limit: Name of a :data:`swarm_mj.inputs.LIMITS` entry that also caps the value (robots).
+        limit: Name of a :data:`swarm_mj.files.inputs.LIMITS` entry that also caps the value (robots).
     """
 
     lo: float
@@ -297,6 +298,9 @@ class _Strict:
     """
 
     anchors: dict[str, yaml.Node]
+    # pyyaml's parser's, mixed in by both loaders below
+    peek_event: Callable[[], Any]
+    check_event: Callable[..., bool]
 
     def _setup(self) -> None:
         self.max_depth = LIMITS["depth"].value()
@@ -322,14 +326,14 @@ class _Strict:
                 if target is not None and id(target) not in self._sizes:
                     raise YamlRefusal(line, self.where(), "an alias inside the value it names "
                                       "(a recursive alias) is not allowed")
-                node = super().compose_node(parent, index)
+                node = super().compose_node(parent, index)  # type: ignore[misc]  # the loaders' Composer
                 self._grow(self._sizes[id(node)], line)
                 return node
             if len(self.where()) >= self.max_depth:
                 raise YamlRefusal(line, self.where(), LIMITS["depth"].refusal(
                     f"nesting deeper than {len(self.where())} levels"))
             self._grow(1, line)
-            node = super().compose_node(parent, index)
+            node = super().compose_node(parent, index)  # type: ignore[misc]  # the loaders' Composer
             self._sizes[id(node)] = 1 + sum(self._sizes[id(child)] for child in _children(node))
             if isinstance(node, yaml.MappingNode):
                 self._refuse_duplicates(node)
@@ -361,7 +365,7 @@ class _Strict:
             first[key.tag, key.value] = line
 
 
-class _PyLoader(_Strict, yaml.SafeLoader):
+class _PyLoader(_Strict, yaml.SafeLoader):  # type: ignore[misc]  # pyyaml has no stubs: Any
     """The strict loader on pyyaml's pure-Python parser (its error messages are the ones shown)."""
 
     def __init__(self, text: str) -> None:
@@ -376,8 +380,8 @@ except ImportError:  # pyyaml built without libyaml
 
 if CParser is not None:
 
-    class _CLoader(_Strict, yaml.composer.Composer, CParser, yaml.constructor.SafeConstructor,
-                   yaml.resolver.Resolver):
+    class _CLoader(_Strict, yaml.composer.Composer, CParser,  # type: ignore[misc]  # pyyaml: no stubs
+                   yaml.constructor.SafeConstructor, yaml.resolver.Resolver):  # type: ignore[misc]
         """The strict loader on libyaml's parser: the same composer, about 4 times faster."""
 
         def __init__(self, text: str) -> None:

@@ -7,11 +7,11 @@ Both return the same pairs (tests check it).
 
 from __future__ import annotations
 
-import numpy as np
-from numpy.typing import NDArray
+from typing import cast
 
-IntArray = NDArray[np.int64]
-FloatArray = NDArray[np.float64]
+import numpy as np
+
+from swarm_mj.types import FloatArray, IntArray
 
 # Below this many robots the dense distance matrix beats the grid's sorting and bookkeeping.
 DENSE_MAX_ROBOTS = 400
@@ -87,7 +87,7 @@ def nearest_distance(points: FloatArray, sites: FloatArray, cell: float) -> Floa
     if len(points) * len(sites) <= 2_000_000:
         d2 = (np.einsum("kc,kc->k", points, points)[:, None] - 2.0 * points @ sites.T
               + np.einsum("nc,nc->n", sites, sites)[None, :])
-        return np.sqrt(np.maximum(np.min(d2, axis=1), 0.0))
+        return cast(FloatArray, np.sqrt(np.maximum(np.min(d2, axis=1), 0.0)))  # einsum made d2 Any
     origin = np.minimum(points.min(axis=0), sites.min(axis=0))
     site_cells = np.floor((sites - origin) / cell).astype(np.int64)
     point_cells = np.floor((points - origin) / cell).astype(np.int64)

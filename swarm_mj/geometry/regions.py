@@ -33,12 +33,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cached_property, lru_cache
-from typing import Literal
+from typing import Literal, cast
 
 import numpy as np
 from numpy.typing import NDArray
 
-FloatArray = NDArray[np.float64]
+from swarm_mj.types import FloatArray
+
 ObjectiveScale = Literal["unit_gradient", "paper"]
 
 
@@ -112,7 +113,7 @@ def _to_world(shape: Shape, vec: FloatArray) -> FloatArray:
     return np.stack([c * vec[:, 0] - s * vec[:, 1], s * vec[:, 0] + c * vec[:, 1]], axis=1)
 
 
-def _scales(shape: Shape, scale: ObjectiveScale) -> tuple[float, float]:
+def objective_scales(shape: Shape, scale: ObjectiveScale) -> tuple[float, float]:
     if scale == "unit_gradient":
         return min(shape.a, shape.b), min(shape.a_in, shape.b_in)
     return 2.0 * shape.a * shape.b, 2.0 * shape.a_in * shape.b_in
@@ -138,7 +139,7 @@ def objectives(
         s = 1.0 if scale == "unit_gradient" else 2.0 * shape.scale_length
         return (s * d)[:, None], (s * grad_d)[:, None, :]
     q = _region_frame(shape, rel)  # (N, 2)
-    s_out, s_in = _scales(shape, scale)
+    s_out, s_in = objective_scales(shape, scale)
     qa, qb = q[:, 0] / shape.a, q[:, 1] / shape.b
     g = [0.5 * s_out * (qa**2 + qb**2 - 1.0)]
     grad = [s_out * np.stack([qa / shape.a, qb / shape.b], axis=1)]
@@ -154,7 +155,7 @@ def objectives(
 def potential(shape: Region, rel: FloatArray, scale: ObjectiveScale = "unit_gradient") -> FloatArray:
     """Region potential G_i of eq. (5), (N,)."""
     g, _ = objectives(shape, rel, scale)
-    return 0.5 * np.sum(np.maximum(0.0, g) ** 2, axis=1)
+    return cast(FloatArray, 0.5 * np.sum(np.maximum(0.0, g) ** 2, axis=1))  # np.sum(axis=): Any
 
 
 def potential_gradient(
@@ -162,7 +163,7 @@ def potential_gradient(
 ) -> FloatArray:
     """Gradient of the region potential, eq. (6): sum_m max(0, g_m) grad g_m, (N, 2)."""
     g, grad = objectives(shape, rel, scale)
-    return np.einsum("nm,nmk->nk", np.maximum(0.0, g), grad)
+    return cast(FloatArray, np.einsum("nm,nmk->nk", np.maximum(0.0, g), grad))  # einsum: Any
 
 
 def normalized_level(shape: Region, rel: FloatArray) -> tuple[FloatArray, FloatArray]:
@@ -379,7 +380,7 @@ class _SdfRegion:
         return float(np.sqrt(self.area / np.pi))
 
     def lerp(self, other: Region, s: float) -> Region:
-        return lerp(self, other, s)
+        return lerp(cast(Region, self), other, s)  # each subclass is one of the Region kinds
 
 
 @dataclass(frozen=True)
@@ -559,9 +560,9 @@ def is_basic(region: Region) -> bool:
 
 
 @lru_cache(maxsize=64)
-def _as_sdf(shape: Shape) -> _SdfRegion:
+def _as_sdf(shape: Shape) -> Disc | Polygon | Compound:
     """A basic shape as a signed-distance region: circles exact, ellipses as fine polygons."""
-    def outline(a: float, b: float) -> _SdfRegion:
+    def outline(a: float, b: float) -> Disc | Polygon:
         if a == b:
             return Disc(a)
         t = np.linspace(0.0, 2.0 * np.pi, ELLIPSE_VERTICES, endpoint=False)
@@ -748,3 +749,14 @@ def polygon_problem(points: tuple[tuple[float, float], ...]) -> str:
             if ((d1 > 0) != (d2 > 0)) and ((d3 > 0) != (d4 > 0)) and d1 * d2 <= 0 and d3 * d4 <= 0:
                 return f"edges {i} and {j} cross"
     return ""
+
+
+def unit_disc_points(k: int = 256) -> FloatArray:
+    """k nearly uniform points in the unit disc (a sunflower pattern), (k, 2); deterministic."""
+    n = np.arange(k) + 0.5
+    r = np.sqrt(n / k)
+    theta = np.pi * (3.0 - np.sqrt(5.0)) * n
+    return np.stack([r * np.cos(theta), r * np.sin(theta)], axis=1)
+
+
+UNIT_DISC = unit_disc_points()  # (256, 2): the sensing disc of the range rule and the density metric

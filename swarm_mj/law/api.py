@@ -24,35 +24,30 @@ robots that failed inert) through :meth:`Sensed.obstacle_pairs`, within the same
 
 Optional: a controller that keeps internals the metrics read (the paper law's e_is, its network's
 estimate of f_i, its weights, its detection ranges) returns them from ``internals()`` as a
-:class:`swarm_mj.controller.ControlOutput`. For a controller without it, the metrics in
+:class:`swarm_mj.law.paper.ControlOutput`. For a controller without it, the metrics in
 :data:`LAW_METRICS` are undefined (NaN) and a check on one reports ``n/a``, never PASS or FAIL.
 An optional ``sensing_range`` attribute (m) sets the range the robots sense (default
 :data:`DEFAULT_SENSING_RANGE`). An optional ``finish()`` is called once when the run ends (however
 it ends), for work still in flight.
 
 Controllers are named on the command line or in Python, never in a scenario file (a scenario runs
-no code): ``paper`` and ``cheah2009`` are built in (:data:`BUILTIN`), and ``package.module:Class``
-imports a class (or any callable that returns a controller) from an importable module.
+no code): ``paper`` and ``cheah2009`` are built in (:data:`swarm_mj.law.registry.BUILTIN`), and
+``package.module:Class`` imports a class (or any callable that returns a controller) from an
+importable module (:func:`swarm_mj.law.registry.load_controller`).
 """
 
 from __future__ import annotations
 
-import importlib
-from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any, Literal, Protocol, runtime_checkable
+from typing import Protocol, runtime_checkable
 
 import numpy as np
-from numpy.typing import NDArray
 
-from swarm_mj import controller as ctl
-from swarm_mj import regions
-from swarm_mj.inputs import InputError, clip
-from swarm_mj.neighbors import neighbor_pairs
+from swarm_mj.files.inputs import InputError
+from swarm_mj.geometry import regions
+from swarm_mj.geometry.neighbors import neighbor_pairs
+from swarm_mj.types import BoolArray, FloatArray, IntArray
 
-FloatArray = NDArray[np.float64]
-BoolArray = NDArray[np.bool_]
-IntArray = NDArray[np.int64]
 Pairs = tuple[IntArray, IntArray]
 
 DEFAULT_SENSING_RANGE = 6.0  # m: the paper law's sensing horizon (ControllerParams.sensing_horizon)
@@ -104,7 +99,7 @@ class Sensed:
     velocities: FloatArray
     active: BoolArray
     group: IntArray
-    shapes: tuple[regions.Shape, ...]
+    shapes: tuple[regions.Region, ...]
     ref_positions: FloatArray
     ref_velocities: FloatArray
     sensing_range: float = DEFAULT_SENSING_RANGE
@@ -177,152 +172,9 @@ class Controller(Protocol):
         """Forces the robots' motors are asked for, (N, 2), N."""
 
 
-StepFn = Callable[..., tuple[ctl.ControlOutput, ctl.ControllerState]]
-StepName = Literal["compiled", "numpy", "deferred"]
-STEPS: tuple[StepName, ...] = ("compiled", "numpy", "deferred")
-
-
-def control_step(name: StepName) -> StepFn:
-    """The paper law's control step called ``name``; numba is imported only for ``"compiled"``."""
-    if name == "numpy":
-        return ctl.step
-    if name in ("compiled", "deferred"):
-        from swarm_mj import compiled
-
-        return compiled.step if name == "compiled" else compiled.step_deferred
-    raise ValueError(f"step {name!r}: use one of {', '.join(STEPS)}")
-
-
-class PaperController:
-    """Lan et al. (2018), eq. (5)-(21): :func:`swarm_mj.controller.step` behind the interface.
-
-    Args:
-        params: Gains and design choices; None takes the scenario's ``controller`` section (the step
-            loop passes it through :meth:`configure`).
-        step_fn: The step function, with the signature of :func:`swarm_mj.controller.step`
-            (``step(params, state, obs, dt, *, in_place)``): :func:`swarm_mj.compiled.step` or
-            :func:`swarm_mj.controller.step`. None takes the step loop's choice (``step=`` of
-            :class:`swarm_mj.sim.Simulation`, compiled by default).
-    """
-
-    name = "paper"
-    sensing_range = DEFAULT_SENSING_RANGE
-
-    def __init__(self, params: ctl.ControllerParams | None = None, step_fn: StepFn | None = None) -> None:
-        self.params = params
-        self.step_fn = step_fn
-        self.state: ctl.ControllerState | None = None
-        self.mass = 1.0
-        self._out: ctl.ControlOutput | None = None
-
-    def configure(self, params: ctl.ControllerParams) -> None:
-        """Take the scenario's parameters unless the constructor was given its own."""
-        if self.params is None:
-            self.params = params
-
-    def reset(self, n_robots: int, robot: RobotInfo, dt: float) -> None:
-        self.params = self.params or ctl.ControllerParams()
-        self.sensing_range = self.params.sensing_horizon
-        self.state = ctl.initial_state(self.params, n_robots)
-        if self.step_fn is None:
-            self.step_fn = control_step("compiled")
-        # the compiled steps load their kernels now, outside the step loop and its timings
-        getattr(self.step_fn, "warm_up", lambda params: None)(self.params)
-        self.mass = robot.mass
-        self._out = None
-
-    def step(self, sensed: Sensed, dt: float) -> FloatArray:
-        assert self.params is not None and self.state is not None, "reset() first"
-        inert = sensed.inert if sensed.inert is not None and sensed.inert.any() else None
-        if len(sensed.shapes) == 1:
-            obs = ctl.Observation(sensed.positions, sensed.velocities, sensed.ref_positions[0],
-                                  sensed.ref_velocities[0], sensed.shapes[0], sensed.active,
-                                  obstacle=inert, pillars=sensed.pillars)
-        else:
-            obs = ctl.Observation(sensed.positions, sensed.velocities, sensed.ref_positions,
-                                  sensed.ref_velocities, sensed.shapes, sensed.active,
-                                  group=sensed.group, obstacle=inert, pillars=sensed.pillars)
-        out, self.state = self.step_fn(self.params, self.state, obs, dt, in_place=True)
-        self._out = out
-        return self.mass * out.u
-
-    def internals(self) -> ctl.ControlOutput | None:
-        """The last step's e_is, f_hat, pairs, ranges and weight norms (for the metrics)."""
-        return self._out
-
-    def finish(self) -> None:
-        """Wait for a deferred weight update still in flight (``step="deferred"``)."""
-        getattr(self.step_fn, "wait", lambda: None)()
-
-
-def _cheah2009() -> Any:
-    from swarm_mj.cheah2009 import Cheah2009Controller
-
-    return Cheah2009Controller()
-
-
-BUILTIN: dict[str, Callable[[], Any]] = {
-    "paper": PaperController,
-    "cheah2009": _cheah2009,
-}
-
-ControllerLike = Any  # a controller object, a zero-argument factory, a class, or a spec string
-
-
 def is_controller(obj: object) -> bool:
     """Whether ``obj`` has callable ``reset`` and ``step`` methods."""
     return callable(getattr(obj, "reset", None)) and callable(getattr(obj, "step", None))
-
-
-def load_controller(spec: str, flag: str = "--controller") -> Any:
-    """A new controller from a built-in name or ``package.module:Class``.
-
-    Raises:
-        ControllerError: One line naming the flag and the spec: module not found, no such class,
-            the class cannot be built without arguments, or the object is not a controller.
-    """
-    spec = spec.strip()
-    if spec in BUILTIN:
-        return BUILTIN[spec]()
-    module_name, sep, attr = spec.partition(":")
-    if not sep or not module_name or not attr:
-        raise ControllerError(f"{flag} {clip(spec, 60)!r}: use a built-in name ({', '.join(BUILTIN)}) "
-                              "or package.module:Class")
-    try:
-        module = importlib.import_module(module_name)
-    except ModuleNotFoundError as err:
-        raise ControllerError(f"{flag} {clip(spec, 60)}: module {clip(err.name or module_name, 60)!r} "
-                              "not found (is it on PYTHONPATH?)") from None
-    except Exception as err:  # the user's module raised while importing: one line, not a traceback
-        raise ControllerError(f"{flag} {clip(spec, 60)}: importing {module_name!r} failed "
-                              f"({type(err).__name__}: {clip(str(err), 80)})") from None
-    target: Any = module
-    for part in attr.split("."):
-        if not hasattr(target, part):
-            names = sorted(n for n in vars(module) if not n.startswith("_"))
-            raise ControllerError(f"{flag} {clip(spec, 60)}: {module_name!r} has no {attr!r} "
-                                  f"(it has: {clip(', '.join(names), 80)})")
-        target = getattr(target, part)
-    return make_controller(target, f"{flag} {clip(spec, 60)}")
-
-
-def make_controller(obj: ControllerLike, what: str = "controller") -> Any:
-    """A controller from an object, a class or zero-argument factory, or a spec string."""
-    if isinstance(obj, str):
-        return load_controller(obj)
-    if not is_controller(obj) or isinstance(obj, type):
-        if not callable(obj):
-            raise ControllerError(f"{what}: {type(obj).__name__} is not a controller (it needs "
-                                  "reset(n_robots, robot, dt) and step(sensed, dt) methods)")
-        try:
-            obj = obj()
-        except Exception as err:
-            raise ControllerError(f"{what}: calling it without arguments failed "
-                                  f"({type(err).__name__}: {clip(str(err), 80)})") from None
-    if not is_controller(obj):
-        raise ControllerError(f"{what}: {type(obj).__name__} is not a controller (it needs "
-                              "reset(n_robots, robot, dt) and step(sensed, dt) methods)")
-    return obj
 
 
 def controller_name(obj: object) -> str:

@@ -25,7 +25,7 @@ the baseline as published, applied to the paper's experiments.
 
 Decisions the paper leaves open (README "Baseline: Cheah, Hou and Slotine 2009"):
 
-- The objective functions f_l are the project's (:func:`swarm_mj.regions.objectives`) in the
+- The objective functions f_l are the project's (:func:`swarm_mj.geometry.regions.objectives`) in the
   ``unit_gradient`` scaling (f_l about the signed distance to the boundary, m): the paper's
   examples write them in m^2 for regions 1.5 m across; at 10-18 m the m^2 form makes the region
   term grow with the cube of the distance.
@@ -44,15 +44,15 @@ Decisions the paper leaves open (README "Baseline: Cheah, Hou and Slotine 2009")
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import cast
 
 import numpy as np
 from numpy.typing import NDArray
 
-from swarm_mj import regions
-from swarm_mj.control_api import RobotInfo, Sensed
-from swarm_mj.controller import bounded
-
-FloatArray = NDArray[np.float64]
+from swarm_mj.geometry import regions
+from swarm_mj.law.api import RobotInfo, Sensed
+from swarm_mj.law.paper import bounded
+from swarm_mj.types import FloatArray
 
 
 @dataclass(frozen=True)
@@ -116,7 +116,7 @@ def interaction(k_pair: float, r: float, p: FloatArray, i: NDArray[np.int64], q:
 
 
 class Cheah2009Controller:
-    """The baseline behind :mod:`swarm_mj.control_api` (eq. 4-21 and 34-35 of Cheah et al. 2009).
+    """The baseline behind :mod:`swarm_mj.law.api` (eq. 4-21 and 34-35 of Cheah et al. 2009).
 
     Args:
         params: Its gains; the defaults are the README's.
@@ -180,4 +180,4 @@ class Cheah2009Controller:
         theta_dot = -pr.adapt_rate * np.einsum("nkc,nk->nc", y, s)  # eq. (21)
         self.theta[live] += dt * theta_dot[live]
         u[~live] = 0.0
-        return u
+        return cast(FloatArray, u)  # einsum: Any

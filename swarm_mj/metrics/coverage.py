@@ -2,14 +2,14 @@
 
 Pure numpy, but for the nearest-neighbour searches: those of the grid points (to the robots, to the
 boundary) and each robot's k-th nearest are the compiled, exact
-:func:`swarm_mj.metric_kernels.nearest_distance` and :func:`~swarm_mj.metric_kernels.kth_nearest`
-(their numpy references: :func:`swarm_mj.neighbors.nearest_distance`, :func:`reference_knn_radius`).
+:func:`swarm_mj.metrics.kernels.nearest_distance` and :func:`~swarm_mj.metrics.kernels.kth_nearest`
+(their numpy references: :func:`swarm_mj.geometry.neighbors.nearest_distance`, :func:`reference_knn_radius`).
 Imports neither mujoco nor rerun. Every function takes robot positions relative to the
-region's reference point (``rel``, (N, 2), m) and a :class:`swarm_mj.regions.Region`, and describes
+region's reference point (``rel``, (N, 2), m) and a :class:`swarm_mj.geometry.regions.Region`, and describes
 one formation: call it once per formation (a group, or groups merged into one region).
 
 Reference values for N = 100 in a circle of radius 10 m (hexagonal spacing 1.90 m), from the fills
-built independently in ``tests/test_coverage.py``:
+built independently in ``tests/metrics/test_coverage.py``:
 
 =============================  =========  =========  ============  ==========  =================
 fill                           mean rho2  rim share  empty circle  empty area  kNN density /
@@ -23,13 +23,13 @@ band abs(y) <= 5.1 m, even     0.39       0.12       2.8           0.20
 the same band, rim-lined       0.54       0.24       3.5           0.31
 =============================  =========  =========  ============  ==========  =================
 
-Compound regions (:mod:`swarm_mj.regions`: unions, intersections, differences, polygons) have no
+Compound regions (:mod:`swarm_mj.geometry.regions`: unions, intersections, differences, polygons) have no
 normalised radius of their own; rho is defined from each robot's depth delta (its distance inside
 the boundary): rho^2 is the share of the region's area deeper than delta (outside, rho = 1 + the
 distance out over the inradius). For a disc this is r / R exactly; for any region a uniform fill
 has rho^2 uniform on [0, 1], so its mean rho^2 is 0.5 and its rim share 0.19, and the bounds below
 keep their meaning. The empty circle uses the exact depth as the distance to the boundary. Measured
-in ``tests/test_coverage.py`` for 100 robots in the shipped crescent, heart and car
+in ``tests/metrics/test_coverage.py`` for 100 robots in the shipped crescent, heart and car
 (``scenarios/shapes.yaml``):
 
 =============================  =========  =========  ============  ==========
@@ -46,7 +46,7 @@ The metrics' local density is :func:`cell_density` (each robot's Voronoi cell in
 the kNN density of the first table: 0.98 and 0.99 of N / A on the lattice and the sunflower
 (interior and outer row alike), 1.07-1.16 on uniform random fills (a Poisson cell's median area is
 below its mean), 1.00 on the ring (its cells are wedges: the other metrics see it). The kNN
-density stays for comparison (``tools/merging_density.py``): it reads the order.
+density stays for comparison (``benchmarks/merging_density.py``): it reads the order.
 
 The bounds the paper's scenarios check (inside the region >= 0.95, mean rho^2 in [0.42, 0.58],
 rim share <= 0.30, empty circle <= 1.8 spacings, empty area <= 0.05) pass the lattice and the
@@ -57,14 +57,14 @@ sunflower and fail the ring and the band. A radial statistic alone cannot tell a
 from __future__ import annotations
 
 import functools
+from typing import cast
 
 import numpy as np
 from numpy.typing import NDArray
 
-from swarm_mj import regions
-from swarm_mj.metric_kernels import disc_shares, kth_nearest, nearest_distance, nearest_site
-
-FloatArray = NDArray[np.float64]
+from swarm_mj.geometry import regions
+from swarm_mj.metrics.kernels import disc_shares, kth_nearest, nearest_distance, nearest_site
+from swarm_mj.types import FloatArray
 
 RIM = 0.9  # normalised radius beyond which a robot counts as on the rim (share 0.19 when even)
 GRID_PER_SPACING = 5  # grid points per hexagonal spacing for the empty circle and the empty area
@@ -227,14 +227,6 @@ def cell_density_ratio(rho: FloatArray, members: NDArray[np.bool_]) -> float:
     return float(np.median(rho[members]) / np.median(rho[~members]))
 
 
-def _unit_disc(k: int = 256) -> FloatArray:
-    """k nearly uniform points in the unit disc (a sunflower pattern), (k, 2); deterministic."""
-    n = np.arange(k) + 0.5
-    theta = np.pi * (3.0 - np.sqrt(5.0)) * n
-    return np.sqrt(n / k)[:, None] * np.stack([np.cos(theta), np.sin(theta)], axis=1)
-
-
-_DISC = _unit_disc()
 
 
 def knn_density(p: FloatArray, k: int = DENSITY_K, shape: regions.Region | None = None) -> FloatArray:
@@ -260,18 +252,20 @@ def knn_density(p: FloatArray, k: int = DENSITY_K, shape: regions.Region | None 
     area = np.pi * r_k**2
     if shape is not None:
         if regions.is_basic(shape):  # compiled, the same decisions without the (N, K, 2) points
-            share = disc_shares(shape, p, r_k, _DISC)  # type: ignore[arg-type]
+            share = disc_shares(shape, p, r_k, regions.UNIT_DISC)  # type: ignore[arg-type]
         else:
             share = disc_share_reference(shape, p, r_k)
-        area = area * np.maximum(share, 1.0 / len(_DISC))
-    return k / area
+        area = area * np.maximum(share, 1.0 / len(regions.UNIT_DISC))
+    return cast(FloatArray, k / area)  # numpy's stubs: Any
 
 
 def disc_share_reference(shape: regions.Region, p: FloatArray, r_k: FloatArray) -> FloatArray:
-    """Share of each robot's disc of radius r_k in the region, on the 256 points of ``_DISC``, (N,)
-    (the numpy reference of :func:`swarm_mj.metric_kernels.disc_shares`, and its compound path)."""
-    pts = p[:, None, :] + r_k[:, None, None] * _DISC[None, :, :]  # (N, K, 2)
-    return regions.inside(shape, pts.reshape(-1, 2), 0.0).reshape(len(p), -1).mean(axis=1)
+    """Share of each robot's disc of radius r_k in the region, on the 256 points of
+    ``regions.UNIT_DISC``, (N,) (the numpy reference of :func:`swarm_mj.metrics.kernels.disc_shares`,
+    and its compound path)."""
+    pts = p[:, None, :] + r_k[:, None, None] * regions.UNIT_DISC[None, :, :]  # (N, K, 2)
+    return cast(FloatArray,  # mean(axis=): Any in numpy's stubs
+                regions.inside(shape, pts.reshape(-1, 2), 0.0).reshape(len(p), -1).mean(axis=1))
 
 
 def reference_knn_radius(p: FloatArray, k: int = DENSITY_K) -> FloatArray:

@@ -1,19 +1,20 @@
-"""The per-sample metrics of :mod:`swarm_mj.metrics`, compiled with numba: the same numbers in one pass.
+"""The per-sample metrics of :mod:`swarm_mj.metrics.sampler`, compiled with numba: the same numbers in
+one pass.
 
-Pure numpy and numba; imports neither mujoco nor rerun. :meth:`swarm_mj.metrics.MetricSampler.sample`
+Pure numpy and numba; imports neither mujoco nor rerun. :meth:`swarm_mj.metrics.sampler.MetricSampler.sample`
 runs once per control step. Written with numpy it is dozens of small array calls (the region tests,
 masks, norms, ``np.unique``, the neighbour search for the minimum distance): about 375 us per sample
 at 100 robots, mostly call overhead, and at 10,000 robots the neighbour search's sorting and
 temporary arrays. This kernel computes every metric that is not a coverage metric, a contact count
 or a merge time in one loop over the robots plus a cell-grid search for the closest pair, with no
-allocation. It applies where every region is basic (:func:`swarm_mj.regions.is_basic`); the numpy
-code in :mod:`swarm_mj.metrics` stays the readable reference and runs for compound regions, and
-``tests/test_metric_kernels.py`` holds the two equal on samples captured from real runs.
+allocation. It applies where every region is basic (:func:`swarm_mj.geometry.regions.is_basic`); the numpy
+code in :mod:`swarm_mj.metrics.sampler` stays the readable reference and runs for compound regions, and
+``tests/metrics/test_metric_kernels.py`` holds the two equal on samples captured from real runs.
 
-The region tests (``_inside``, ``_levels``, ``_frame``), the shape rows and the cell grid are
-:mod:`swarm_mj.compiled`'s and the plant's f(v) is :mod:`swarm_mj.plant_kernels`'; they are called,
-not copied. numba's cache keys a function on its own file only: after editing one of those helpers,
-touch this file (or clear ``__pycache__``) so that its cached machine code is rebuilt.
+The region tests (``inside_region``, ``region_levels``, ``region_frame``), the shape rows and the cell
+grid are :mod:`swarm_mj.law.paper_compiled`'s and the plant's f(v) is :mod:`swarm_mj.plant.kernels`';
+they are called, not copied. numba's cache keys a function on its own file only: after editing one of
+those helpers, touch this file (or clear ``__pycache__``) so that its cached machine code is rebuilt.
 
 Sums run robot by robot, numpy's pairwise: means agree with the reference to rounding (relative
 1e-15 at 100 robots, at most n eps in general); counts, maxima and minima agree exactly.
@@ -22,35 +23,31 @@ Sums run robot by robot, numpy's pairwise: means agree with the reference to rou
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 from numpy.typing import NDArray
 
-from swarm_mj import (
-    _jit_cache,  # noqa: F401  (before any @njit: the kernels' cache stamp)
-    regions,
-)
-from swarm_mj.compiled import (
+from swarm_mj import _jit_cache  # noqa: F401  (before any @njit: the kernels' cache stamp)
+from swarm_mj._jit import JitOptions, kernel
+from swarm_mj.geometry import regions
+from swarm_mj.geometry.kernels import (
     SA,
     SA_IN,
     SB,
     SB_IN,
     SHOLE,
     SSIZE,
-    _cell_span,
-    _disc_points,
-    _disc_shortcut,
-    _frame,
-    _grid_build,
-    _inside,
-    _levels,
-    _shape_row,
+    cell_span,
+    disc_points,
+    disc_shortcut,
+    grid_build,
+    inside_region,
+    region_frame,
+    region_levels,
+    shape_row,
 )
-from swarm_mj.plant_kernels import unknown_dynamics
+from swarm_mj.plant.kernels import unknown_dynamics
+from swarm_mj.types import FloatArray, IntArray
 
-FloatArray = NDArray[np.float64]
-IntArray = NDArray[np.int64]
-
-_JIT = {"cache": True, "nogil": True}
+_JIT: JitOptions = {"cache": True, "nogil": True}
 
 # Slots of the scalar parameters (see MetricKernel) and of the result row.
 MASS, FORCE_LIMIT, RADIUS, METRIC_RANGE, TOLERANCE = range(5)
@@ -60,11 +57,11 @@ RESULT_NAMES = ("inside_fraction", "max_violation", "min_distance", "control_eff
                 "estimation_error_isolated", "saturated_fraction", "live_robots", "density", "mean_range")
 
 
-@njit(**_JIT)
+@kernel(**_JIT)
 def _violation(sh: FloatArray, g: int, x: float, y: float) -> float:
     """regions.violation of one robot of group g (row g of the shape table ``sh``) at
     rel = (x, y), m: the level outside times the local radius."""
-    qx, qy = _frame(sh, g, x, y)
+    qx, qy = region_frame(sh, g, x, y)
     # clearly inside (squared levels 1e-12 from the boundary, far beyond hypot's rounding): both
     # terms are max(0, ...) = 0 exactly, without the three hypot calls
     u, w = qx / sh[g, SA], qy / sh[g, SB]
@@ -74,27 +71,27 @@ def _violation(sh: FloatArray, g: int, x: float, y: float) -> float:
         ui, wi = qx / sh[g, SA_IN], qy / sh[g, SB_IN]
         if ui * ui + wi * wi > 1.0 + 1e-12:
             return 0.0
-    rho_out, rho_in = _levels(sh, g, x, y)
+    rho_out, rho_in = region_levels(sh, g, x, y)
     dist = np.hypot(qx, qy)
     theta_r = dist / max(rho_out, 1e-300) if rho_out > 1e-12 else sh[g, SSIZE]
     out = max(0.0, rho_out - 1.0) * theta_r
     if sh[g, SHOLE] != 0.0:
         r_in = dist / max(rho_in, 1e-300) if rho_in > 1e-12 else min(sh[g, SA_IN], sh[g, SB_IN])
         out = out + max(0.0, 1.0 - rho_in) * r_in
-    return out
+    return out  # type: ignore[no-any-return]  # numpy: Any
 
 
-@njit(**_JIT)
+@kernel(**_JIT)
 def _closest_pair(pa: FloatArray, na: int, cutoff: float, cs: IntArray, cursor: IntArray, order: IntArray,
                   geom: FloatArray) -> float:
     """Smallest squared distance between two of the first ``na`` points, m^2, or inf when no pair
     lies within ``cutoff`` (pairs farther apart may or may not be seen: callers cap at cutoff)."""
-    _grid_build(pa, na, cutoff, cs, cursor, order, geom)
+    grid_build(pa, na, cutoff, cs, cursor, order, geom)
     ny = int(geom[4])
     best = np.inf
     for a in range(na):
         x, y = pa[a, 0], pa[a, 1]
-        cx_lo, cx_hi, cy_lo, cy_hi = _cell_span(x, y, geom)
+        cx_lo, cx_hi, cy_lo, cy_hi = cell_span(x, y, geom)
         for cx in range(cx_lo, cx_hi + 1):
             for c in range(cx * ny + cy_lo, cx * ny + cy_hi + 1):
                 for k in range(cs[c], cs[c + 1]):
@@ -108,7 +105,7 @@ def _closest_pair(pa: FloatArray, na: int, cutoff: float, cs: IntArray, cursor: 
     return best
 
 
-@njit(**_JIT)
+@kernel(**_JIT)
 def any_across(group: IntArray, pi: IntArray, pj: IntArray) -> bool:
     """Whether a pair joins robots of two groups (``np.any(group[pi] != group[pj])``)."""
     for k in range(len(pi)):
@@ -117,7 +114,7 @@ def any_across(group: IntArray, pi: IntArray, pj: IntArray) -> bool:
     return False
 
 
-@njit(**_JIT)
+@kernel(**_JIT)
 def per_sample(p: FloatArray, v: FloatArray, active: NDArray[np.bool_], group: IntArray, shapes: FloatArray,
                refs: FloatArray, v_refs: FloatArray, label: IntArray, areas: FloatArray, force: FloatArray,
                e_s: FloatArray, f_hat: FloatArray, degree: FloatArray, ranges: FloatArray,
@@ -131,7 +128,7 @@ def per_sample(p: FloatArray, v: FloatArray, active: NDArray[np.bool_], group: I
         p, v: All positions and velocities, (N, 2), m and m/s.
         active: Live robots, (N,).
         group: Group of each robot, (N,).
-        shapes: Each group's region as a row of :func:`swarm_mj.compiled._shape_row`, (G, 17).
+        shapes: Each group's region as a row of :func:`swarm_mj.geometry.kernels.shape_row`, (G, 17).
         refs, v_refs: Each group's reference point and velocity, (G, 2).
         label: Each group's formation label (a group index), (G,).
         areas: Each group's region area, (G,), m^2.
@@ -167,7 +164,7 @@ def per_sample(p: FloatArray, v: FloatArray, active: NDArray[np.bool_], group: I
         g = group[i]
         used[label[g]] = True
         relx, rely = x - refs[g, 0], y - refs[g, 1]
-        if _inside(shapes, g, relx, rely, tol):  # the table and the row's index: no row views
+        if inside_region(shapes, g, relx, rely, tol):  # the table and the row's index: no row views
             n_inside += 1
         viol = _violation(shapes, g, relx, rely)
         if viol != viol:  # np.max keeps a NaN: so does this (NaN > x is False from then on)
@@ -234,10 +231,10 @@ def per_sample(p: FloatArray, v: FloatArray, active: NDArray[np.bool_], group: I
     res[14] = range_sum / live if have_out and have_ranges and n_live else nan
 
 
-# --- coverage (swarm_mj.coverage): nearest sites of many grid points ---------------------------------
+# --- coverage (swarm_mj.metrics.coverage): nearest sites of many grid points ----------------------------
 
 
-@njit(**_JIT)
+@kernel(**_JIT)
 def _cell_nearest(x: float, y: float, sites: FloatArray, cs: IntArray, order: IntArray, cc: int,
                   best: float, who: int) -> tuple[float, int]:
     """The smaller of ``best`` and the squared distance from (x, y) to the sites of cell cc, with
@@ -253,7 +250,7 @@ def _cell_nearest(x: float, y: float, sites: FloatArray, cs: IntArray, order: In
     return best, who
 
 
-@njit(**_JIT)
+@kernel(**_JIT)
 def _nearest_within(points: FloatArray, sites: FloatArray, cell: float, cap: FloatArray, cs: IntArray,
                     cursor: IntArray, order: IntArray, geom: FloatArray,
                     out: FloatArray, owner: IntArray) -> None:  # pragma: no cover - compiled
@@ -265,7 +262,7 @@ def _nearest_within(points: FloatArray, sites: FloatArray, cell: float, cap: Flo
     found and its cap (a site in ring k + 1 or beyond is at least k cells away).
     """
     ns = sites.shape[0]
-    _grid_build(sites, ns, cell, cs, cursor, order, geom)
+    grid_build(sites, ns, cell, cs, cursor, order, geom)
     x0, y0, c, nx, ny = geom[0], geom[1], geom[2], int(geom[3]), int(geom[4])
     for q in range(points.shape[0]):
         x, y = points[q, 0], points[q, 1]
@@ -322,7 +319,7 @@ def nearest_distance(points: FloatArray, sites: FloatArray, cell: float,
                      cap: FloatArray | None = None) -> FloatArray:
     """Distance from each point (K, 2) to its nearest site (N, 2), m, (K,), exactly; inf with no
     site. With ``cap`` (K,), min(cap, distance): the search stops at the cap. The compiled
-    counterpart of :func:`swarm_mj.neighbors.nearest_distance` (its reference), same cell width."""
+    counterpart of :func:`swarm_mj.geometry.neighbors.nearest_distance` (its reference), same cell width."""
     return _nearest(points, sites, cell, cap)[0]
 
 
@@ -332,19 +329,19 @@ def nearest_site(points: FloatArray, sites: FloatArray, cell: float) -> IntArray
     return _nearest(points, sites, cell, None)[1]
 
 
-@njit(**_JIT)
+@kernel(**_JIT)
 def _kth_nearest(p: FloatArray, k: int, cell: float, cs: IntArray, cursor: IntArray, order: IntArray,
                  geom: FloatArray, top: FloatArray, out: FloatArray) -> None:  # pragma: no cover
     """out[i] = distance from p[i] to its k-th nearest other point, m, exactly (rings of cells
     outward, as in _nearest_within, until the k-th nearest found is nearer than every unvisited
     point); ``top`` is scratch of length k."""
     n = p.shape[0]
-    _grid_build(p, n, cell, cs, cursor, order, geom)
+    grid_build(p, n, cell, cs, cursor, order, geom)
     x0, y0, c, nx, ny = geom[0], geom[1], geom[2], int(geom[3]), int(geom[4])
     for a in range(n):
         x, y = p[a, 0], p[a, 1]
         top[:] = np.inf  # the k smallest squared distances so far, ascending
-        cx = min(max(int((x - x0) / c), 0), nx - 1)  # as _grid_build files it
+        cx = min(max(int((x - x0) / c), 0), nx - 1)  # as grid_build files it
         cy = min(max(int((y - y0) / c), 0), ny - 1)
         r = 0
         while True:
@@ -379,7 +376,7 @@ def _kth_nearest(p: FloatArray, k: int, cell: float, cs: IntArray, cursor: IntAr
 def kth_nearest(p: FloatArray, k: int) -> FloatArray:
     """Distance from each point of p (N, 2) to its k-th nearest other point, m, (N,), exactly
     (inf when there are k or fewer points); the compiled search of
-    :func:`swarm_mj.coverage.knn_density`."""
+    :func:`swarm_mj.metrics.coverage.knn_density`."""
     p = np.ascontiguousarray(p, dtype=np.float64)
     n = len(p)
     out = np.empty(n)
@@ -394,23 +391,23 @@ def kth_nearest(p: FloatArray, k: int) -> FloatArray:
     return out
 
 
-@njit(**_JIT)
+@kernel(**_JIT)
 def _disc_shares(rel: FloatArray, r_k: FloatArray, sh: FloatArray, disc: FloatArray, hdisc: FloatArray,
                  out: FloatArray) -> None:  # pragma: no cover - compiled
     """out[i] = share of the disc points rel[i] + r_k[i] disc_k that lie in the region (tolerance
     0), as coverage.knn_density's ``regions.inside`` counts them (the adaptive range rule's count:
-    compiled._disc_shortcut decides whole discs from the centre, compiled._disc_points the rest
+    geometry.kernels.disc_shortcut decides whole discs from the centre, geometry.kernels.disc_points the rest
     point by point); ``sh`` is a one-row shape table, ``hdisc`` (2, K) scratch."""
     zero = np.zeros((1, 2))
     k_pts = disc.shape[0]
     for i in range(rel.shape[0]):
         h = r_k[i]
-        count = _disc_shortcut(sh, 0, rel[i, 0], rel[i, 1], zero, h, 0.0, k_pts)
+        count = disc_shortcut(sh, 0, rel[i, 0], rel[i, 1], zero, h, 0.0, k_pts)
         if count < 0:
             for k in range(k_pts):
                 hdisc[0, k] = h * disc[k, 0]
                 hdisc[1, k] = h * disc[k, 1]
-            count = _disc_points(sh, 0, rel[i, 0], rel[i, 1], zero, hdisc, 0.0)
+            count = disc_points(sh, 0, rel[i, 0], rel[i, 1], zero, hdisc, 0.0)
         out[i] = count / k_pts
 
 
@@ -419,7 +416,7 @@ def disc_shares(shape: regions.Shape, rel: FloatArray, r_k: FloatArray, disc: Fl
     ``disc`` (K, 2)) inside a basic region, (N,); the compiled count of coverage.knn_density."""
     out = np.empty(len(rel))
     _disc_shares(np.ascontiguousarray(rel, dtype=np.float64), np.ascontiguousarray(r_k, dtype=np.float64),
-                 np.array([_shape_row(shape, "unit_gradient")]), np.ascontiguousarray(disc, dtype=np.float64),
+                 np.array([shape_row(shape, "unit_gradient")]), np.ascontiguousarray(disc, dtype=np.float64),
                  np.empty((2, len(disc))), out)
     return out
 

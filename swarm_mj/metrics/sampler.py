@@ -1,25 +1,27 @@
 """The metrics of a run, sampled once per control step from what the step loop hands over.
 
 Pure numpy; imports neither mujoco nor rerun (contact counts and forces come in as numbers). The
-names and meanings are :data:`swarm_mj.expectations.METRICS`. Coverage is per formation (a group,
-or groups merged into one region; :mod:`swarm_mj.coverage`) and reduced to the worst formation.
+names and meanings are :data:`swarm_mj.scenario.expectations.METRICS`. Coverage is per formation (a group,
+or groups merged into one region; :mod:`swarm_mj.metrics.coverage`) and reduced to the worst formation.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
-from swarm_mj import coverage as cv
-from swarm_mj import metric_kernels, regions
-from swarm_mj.compiled import _shape_row
-from swarm_mj.config import Scenario
-from swarm_mj.controller import ControllerParams, ControlOutput
-from swarm_mj.expectations import parse_expectation
-from swarm_mj.metric_kernels import (
+from swarm_mj.geometry import regions
+from swarm_mj.geometry.kernels import shape_row
+from swarm_mj.geometry.neighbors import neighbor_pairs
+from swarm_mj.law.paper import ControlOutput
+from swarm_mj.law.params import ControllerParams
+from swarm_mj.metrics import coverage as cv
+from swarm_mj.metrics import kernels as metric_kernels
+from swarm_mj.metrics.kernels import (
     F_MODEL,
     FORCE_LIMIT,
     HAVE_NORMS,
@@ -33,12 +35,12 @@ from swarm_mj.metric_kernels import (
     any_across,
     per_sample,
 )
-from swarm_mj.neighbors import neighbor_pairs
-from swarm_mj.plant import Plant
-from swarm_mj.plant_kernels import DYNAMICS_KERNELS
-from swarm_mj.walls import inside_walls, wall_bounds
-
-FloatArray = NDArray[np.float64]
+from swarm_mj.plant.forces import Plant
+from swarm_mj.plant.kernels import DYNAMICS_KERNELS
+from swarm_mj.scenario.expectations import parse_expectation
+from swarm_mj.scenario.schema import Scenario
+from swarm_mj.types import FloatArray, IntArray
+from swarm_mj.world.walls import inside_walls, wall_bounds
 
 INSIDE_TOLERANCE = 0.05  # fraction of the region's size (issue #2)
 # The coverage metrics cost about 20 ms per evaluation at 100 robots (0.6 s at 10,000: the largest
@@ -53,6 +55,8 @@ COVERAGE_METRICS = ("mean_sq_radius", "rim_share", "empty_circle", "empty_area",
                     "density_ratio", "merge_density_change")
 # Metrics that count contacts: in the ideal dynamics MuJoCo computes no contact, so they cannot fail
 CONTACT_METRICS = ("robot_robot_contacts", "robot_wall_contacts", "contact_force")
+# per_sample's grid scratch (pa, cs, cursor, order, geom, used), kept between samples of one size
+_Scratch = tuple[FloatArray, IntArray, IntArray, IntArray, FloatArray, NDArray[np.bool_]]
 
 
 def _rms_norm(x: FloatArray) -> float:
@@ -89,7 +93,7 @@ def coverage(formations: list[Formation], p: FloatArray) -> dict[str, float]:
 
     ``mean_sq_radius`` is the formation's value farthest from 0.5, the others the largest over
     formations; ``local_density`` is the median over all of them of each robot's Voronoi-cell
-    density in its own formation's region (:func:`swarm_mj.coverage.cell_density`);
+    density in its own formation's region (:func:`swarm_mj.metrics.coverage.cell_density`);
     ``density_ratio`` is, in a formation of several groups, the median density of a later group's
     robots over that of the first group's (the farthest from 1).
     """
@@ -109,7 +113,8 @@ def coverage(formations: list[Formation], p: FloatArray) -> dict[str, float]:
                 pair = (f.groups == g) | (f.groups == first)
                 ratios.append(cv.cell_density_ratio(rho[pair], f.groups[pair] == g))
     nan = float("nan")
-    finite_max = (lambda xs: float(np.nanmax(xs)) if np.any(np.isfinite(xs)) else nan)
+    finite_max: Callable[[list[float]], float] = (
+        lambda xs: float(np.nanmax(xs)) if np.any(np.isfinite(xs)) else nan)
     return {
         "mean_sq_radius": _farthest_from(rho2, 0.5),
         "rim_share": finite_max(rim) if rim else nan,
@@ -130,7 +135,7 @@ class MetricSampler:
         params: The controller's parameters (its detection range bounds the minimum-distance search).
         plant: The unknown dynamics, for the network's estimation error.
         group: Group of each robot, (N,).
-        compiled: Compute the per-sample metrics with :func:`swarm_mj.metric_kernels.per_sample`
+        compiled: Compute the per-sample metrics with :func:`swarm_mj.metrics.kernels.per_sample`
             where every region is basic (the numpy reference, :meth:`reference_values`, otherwise).
     """
 
@@ -164,7 +169,7 @@ class MetricSampler:
         self._rows: tuple[FloatArray, FloatArray] | None = None
         self._label_of: tuple[int, ...] | None = None
         self._label = np.zeros(0, dtype=np.int64)
-        self._scratch: tuple[NDArray[np.generic], ...] | None = None
+        self._scratch: _Scratch | None = None
         metric_kernels.warm_up()  # here, not in the step loop's first sample (0.1 s from the cache)
         sim = scenario.simulation
         period = sim.kept_period  # s between kept samples
@@ -178,8 +183,9 @@ class MetricSampler:
             exp = parse_expectation(text)
             if exp.mode == "at" and exp.time is not None and exp.metric in COVERAGE_METRICS:
                 near = int(exp.time / period)
+                t_exp = exp.time  # a float here: mypy does not carry the narrowing into the lambda
                 self.checkpoints.add(min((near, near + 1), key=lambda j: (
-                    abs(j * every * sim.timestep - exp.time), j)))
+                    abs(j * every * sim.timestep - t_exp), j)))
         self._coverage: dict[str, float] = {}
         self._density_before = float("nan")
         self._sensed_merge = float("nan")
@@ -217,7 +223,7 @@ class MetricSampler:
         Args:
             t: Time, s.
             out: The paper law's internals (pairs, ranges, the network's estimate), or None for a
-                controller that has none: the metrics of :data:`swarm_mj.control_api.LAW_METRICS`
+                controller that has none: the metrics of :data:`swarm_mj.law.api.LAW_METRICS`
                 are then NaN.
             shapes: Each group's region, G shapes.
             refs: Each group's reference point, (G, 2), m.
@@ -237,6 +243,8 @@ class MetricSampler:
         """
         if self._sensed_merge != self._sensed_merge and len(shapes) > 1:  # not yet sensed (NaN)
             # merge start as the robots see it: a robot senses one of another group
+            pi: NDArray[np.int64] | list[int]  # (no pairs: two empty lists)
+            pj: NDArray[np.int64] | list[int]
             pi, pj = out.pairs if out is not None else sensed_pairs() if sensed_pairs else ([], [])
             if len(pi) and any_across(self.group, np.asarray(pi, dtype=np.int64),
                                       np.asarray(pj, dtype=np.int64)):
@@ -301,7 +309,7 @@ class MetricSampler:
     def values(self, out: ControlOutput | None, shapes: tuple[regions.Region, ...], refs: FloatArray,
                v_refs: FloatArray, p: FloatArray, v: FloatArray, active: NDArray[np.bool_],
                formation_label: tuple[int, ...], force: FloatArray) -> list[float]:
-        """The metrics of :data:`swarm_mj.metric_kernels.RESULT_NAMES`, in that order: compiled
+        """The metrics of :data:`swarm_mj.metrics.kernels.RESULT_NAMES`, in that order: compiled
         where :meth:`kernel_applies`, else :meth:`reference_values` (the arguments as
         :meth:`sample` takes them; ``force`` given)."""
         rows = self._kernel_rows(shapes) if self.compiled else None
@@ -317,12 +325,12 @@ class MetricSampler:
                          refs: FloatArray, v_refs: FloatArray, p: FloatArray, v: FloatArray,
                          active: NDArray[np.bool_], formation_label: tuple[int, ...],
                          force: FloatArray) -> list[float]:
-        """The metrics of :data:`swarm_mj.metric_kernels.RESULT_NAMES`, in that order, in numpy:
+        """The metrics of :data:`swarm_mj.metrics.kernels.RESULT_NAMES`, in that order, in numpy:
         the readable reference of the compiled kernel, and the path for compound regions (the
         arguments as :meth:`sample` takes them; ``force`` given)."""
         live = active
         # Every robot alive (most samples of most runs): the arrays themselves, no masked copies.
-        take = (lambda x: x) if live.all() else (lambda x: x[live])
+        take: Callable[[NDArray[Any]], NDArray[Any]] = (lambda x: x) if live.all() else (lambda x: x[live])
         pl, vl, gl = take(p), take(v), take(self.group)
         metric_range = self.metric_range
         sensed = take(out.ranges) if out is not None and out.ranges is not None else np.zeros(0)
@@ -361,8 +369,9 @@ class MetricSampler:
         density = float(np.count_nonzero(inside) / area) if area > 0 else float("nan")
         n_live = len(pl)
         # np.mean's own reduction and division, without its Python-level checks
-        mean = ((lambda x: float(np.add.reduce(x, dtype=np.float64) / n_live)) if n_live
-                else (lambda x: float("nan")))
+        mean: Callable[[NDArray[Any]], float] = (
+            (lambda x: float(np.add.reduce(x, dtype=np.float64) / n_live)) if n_live
+            else (lambda x: float("nan")))
         return [
             mean(inside),
             float(np.max(violation)) if len(pl) else float("nan"),
@@ -390,7 +399,7 @@ class MetricSampler:
         rows = None
         if self._f_kernel is not None and all(regions.is_basic(sh) for sh in shapes):
             scale = self.params.objective_scale
-            rows = (np.array([_shape_row(sh, scale) for sh in shapes], dtype=np.float64),  # type: ignore[arg-type]
+            rows = (np.array([shape_row(sh, scale) for sh in shapes], dtype=np.float64),
                     np.array([sh.area for sh in shapes], dtype=np.float64))
         self._rows_of, self._rows = shapes, rows
         return rows
@@ -399,7 +408,7 @@ class MetricSampler:
                        refs: FloatArray, v_refs: FloatArray, p: FloatArray, v: FloatArray,
                        active: NDArray[np.bool_], formation_label: tuple[int, ...],
                        force: FloatArray) -> list[float]:
-        """:meth:`reference_values` through :func:`swarm_mj.metric_kernels.per_sample`."""
+        """:meth:`reference_values` through :func:`swarm_mj.metrics.kernels.per_sample`."""
         n = len(p)
         ws = self._scratch
         if ws is None or len(ws[0]) != n or len(ws[5]) != len(rows[1]):
@@ -433,4 +442,4 @@ class MetricSampler:
                    rows[1], np.ascontiguousarray(force, f64), e_s, f_hat, degree, ranges, norms,
                    pair_i, pair_j, self._wall_lo, self._wall_hi, self._pillars, self._fp, ip,
                    self._f_c, *ws, res)
-        return res.tolist()  # type: ignore[no-any-return]
+        return res.tolist()

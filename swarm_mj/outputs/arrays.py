@@ -1,6 +1,6 @@
 """Raw arrays of a run in one ``.npz`` file, to redraw figures or analyse a run without rerunning it.
 
-The file holds every per-sample array of :class:`swarm_mj.sim.RunResult` under the same name, each
+The file holds every per-sample array of :class:`swarm_mj.run.loop.RunResult` under the same name, each
 metric as ``metric_<name>``, the geometry a figure needs (``walls`` as rows of centre and full size,
 ``robot_radius``), the scenario's ``figure_times`` (s; empty when it has none) and ``summary``, the
 JSON text of :meth:`RunResult.summary`. It is plain numpy (no pickles), so ``numpy.load(path)``
@@ -17,12 +17,12 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
-from swarm_mj.atomic import atomic_path
+from swarm_mj.files.atomic import atomic_path
+from swarm_mj.types import FloatArray
 
 if TYPE_CHECKING:
-    from swarm_mj.sim import RunResult
+    from swarm_mj.run.loop import RunResult
 
-FloatArray = NDArray[np.float64]
 FORMAT_VERSION = 1
 _ARRAYS = ("times", "positions", "velocities", "ref_positions", "region", "active")
 _METRIC_PREFIX = "metric_"
@@ -46,7 +46,7 @@ class SavedRobots:
 
 @dataclass(frozen=True)
 class SavedScenario:
-    """The part of :class:`swarm_mj.config.Scenario` kept in a saved run (attribute names match)."""
+    """The part of :class:`swarm_mj.scenario.schema.Scenario` kept in a saved run (attribute names match)."""
 
     name: str
     seed: int

@@ -3,8 +3,8 @@
 Importing this module needs only numpy. :func:`draw_figure` needs matplotlib, an optional extra
 (``pip install 'swarm_mj[plot]'``), imported when it is called.
 
-:func:`draw_figure` takes a :class:`swarm_mj.sim.RunResult` or the object that
-:func:`swarm_mj.arrays.load_run` returns: it only reads ``times``, ``positions``, ``ref_positions``,
+:func:`draw_figure` takes a :class:`swarm_mj.run.loop.RunResult` or the object that
+:func:`swarm_mj.outputs.arrays.load_run` returns: it only reads ``times``, ``positions``, ``ref_positions``,
 ``region``, ``active`` and ``scenario.name`` / ``scenario.robots.radius`` / ``scenario.walls`` /
 ``scenario.pillars()``.
 """
@@ -19,9 +19,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from swarm_mj.atomic import atomic_path
-
-FloatArray = NDArray[np.float64]
+from swarm_mj.files.atomic import atomic_path
+from swarm_mj.types import FloatArray
 
 BOUNDARY_POINTS = 64  # samples per boundary ellipse (the strip repeats the first one to close)
 TRAIL_SECONDS = 3.0  # s of trajectory drawn behind each robot
@@ -92,18 +91,18 @@ def region_boundaries(
 def region_objects(result: Any) -> tuple[tuple[Any, ...], ...] | None:
     """Each group's region object at each sample (T tuples of G), when the run has a compound region.
 
-    A :class:`swarm_mj.sim.RunResult` holds them (``group_shapes``); for a run loaded from arrays
+    A :class:`swarm_mj.run.loop.RunResult` holds them (``group_shapes``); for a run loaded from arrays
     they are replayed from the scenario's text (kept in the arrays) with its schedule and events
     (references and regions depend only on time, never on the robots). None when every region is
     a basic ellipse, which the 5-column region arrays describe exactly.
     """
-    held = getattr(result, "group_shapes", None)
+    held: tuple[tuple[Any, ...], ...] | None = getattr(result, "group_shapes", None)
     if held is not None:
         return held
-    from swarm_mj import regions
-    from swarm_mj.config import parse_scenario
-    from swarm_mj.events import Formations
-    from swarm_mj.inputs import InputError
+    from swarm_mj.files.inputs import InputError
+    from swarm_mj.geometry import regions
+    from swarm_mj.scenario.load import parse_scenario
+    from swarm_mj.world.events import Formations
 
     scenario = getattr(result, "scenario", None)
     if scenario is not None and not hasattr(scenario, "group_list"):
@@ -128,7 +127,7 @@ def region_objects(result: Any) -> tuple[tuple[Any, ...], ...] | None:
 @lru_cache(maxsize=512)
 def compound_outline(region: Any, cells: int = 160) -> tuple[FloatArray, ...]:
     """Closed boundary polylines of a compound region relative to p_r, each (K, 2), m (cached)."""
-    from swarm_mj import regions
+    from swarm_mj.geometry import regions
 
     return tuple(regions.outline(region, cells))
 
@@ -177,7 +176,7 @@ def _panel_indices(times: FloatArray, panel_times: Sequence[float] | None) -> ND
 
 
 def _is_basic(region: Any) -> bool:
-    from swarm_mj import regions
+    from swarm_mj.geometry import regions
 
     return regions.is_basic(region)
 
@@ -191,7 +190,8 @@ def draw_figure(result: Any, path: str | Path, panel_times: Sequence[float] | No
     point, the walls and the pillars, in metres with equal aspect. All panels share one scale.
 
     Args:
-        result: A :class:`swarm_mj.sim.RunResult` or the object :func:`swarm_mj.arrays.load_run` returns.
+        result: A :class:`swarm_mj.run.loop.RunResult` or the object
+            :func:`swarm_mj.outputs.arrays.load_run` returns.
         path: Output image; the format follows the suffix (``.png`` if none).
         panel_times: Instants to draw, s; each panel shows the nearest sample. Default: four evenly
             spaced over the run.

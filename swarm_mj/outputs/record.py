@@ -51,7 +51,7 @@ import uuid
 from collections.abc import Callable
 from importlib import metadata
 from pathlib import Path
-from typing import Any, NamedTuple
+from typing import Any, NamedTuple, cast
 
 import mujoco
 import numpy as np
@@ -60,9 +60,9 @@ import rerun.blueprint as rrb
 import yaml
 from numpy.typing import NDArray
 
-from swarm_mj import regions
-from swarm_mj.atomic import atomic_path, captured_stderr, os_error_in, reason
-from swarm_mj.figure import (
+from swarm_mj.files.atomic import atomic_path, captured_stderr, os_error_in, reason
+from swarm_mj.geometry import regions
+from swarm_mj.outputs.figure import (
     BOUNDARY_POINTS,
     INACTIVE_RGBA,
     compound_outline,
@@ -71,7 +71,7 @@ from swarm_mj.figure import (
     run_bounds,
     run_colors,
 )
-from swarm_mj.sim import RunResult
+from swarm_mj.run.loop import RunResult
 
 APPLICATION_ID = "swarm_mj"
 TIMELINE = "sim_time"  # duration timeline, s of simulated time
@@ -198,7 +198,9 @@ def time_panel() -> rrb.TimePanel:
     so there the viewer's own default applies.
     """
     if TIME_PANEL_HAS_PLAY_STATE:
-        return rrb.TimePanel(timeline=TIMELINE, play_state="paused", state="collapsed")
+        # rerun-sdk 0.41-0.45 only: the installed one's stubs may lack play_state
+        return rrb.TimePanel(timeline=TIMELINE, play_state="paused",  # type: ignore[call-arg, unused-ignore]
+                             state="collapsed")
     return rrb.TimePanel(timeline=TIMELINE, state="collapsed")
 
 
@@ -398,7 +400,7 @@ def _metadata_text(result: RunResult, samples: int, every: int) -> str:
             "numpy": np.__version__,
         },
     }
-    return yaml.safe_dump(info, sort_keys=False, allow_unicode=True)
+    return cast(str, yaml.safe_dump(info, sort_keys=False, allow_unicode=True))  # pyyaml: untyped
 
 
 def _log_static(rec: rr.RecordingStream, result: RunResult, samples: int, every: int,
@@ -513,7 +515,7 @@ def _log_compound_regions(rec: rr.RecordingStream, result: RunResult, idx: NDArr
     g_refs = np.asarray(result.group_refs, dtype=np.float64).reshape(len(result.times), -1, 2)[idx]
     rows: list[list[NDArray[np.float32]]] = []
     for r, k in enumerate(idx):
-        strips = []
+        strips: list[NDArray[np.float32]] = []
         for g, region in enumerate(objects[k]):
             centre = g_refs[r, g]
             if regions.is_basic(region):

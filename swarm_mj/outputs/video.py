@@ -26,9 +26,9 @@ from typing import Any, Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from swarm_mj import regions
-from swarm_mj.atomic import atomic_path, captured_stderr, os_error_in, reason
-from swarm_mj.figure import (
+from swarm_mj.files.atomic import atomic_path, captured_stderr, os_error_in, reason
+from swarm_mj.geometry import regions
+from swarm_mj.outputs.figure import (
     INACTIVE_RGBA,
     WALL_RGBA,
     compound_outline,
@@ -36,8 +36,8 @@ from swarm_mj.figure import (
     run_bounds,
     run_colors,
 )
+from swarm_mj.types import FloatArray
 
-FloatArray = NDArray[np.float64]
 View = Literal["follow", "world"]
 VIEWS: tuple[View, ...] = ("follow", "world")
 
@@ -150,7 +150,7 @@ def frame_geometry(result: Any, view: View) -> tuple[int, int, float, FloatArray
 
 def write_video(result: Any, path: str | Path, fps: int = 20, speedup: float = 2.0,
                 view: View = "follow") -> Path:
-    """Write an MP4 of the run (or a run loaded with :func:`swarm_mj.arrays.load_run`).
+    """Write an MP4 of the run (or a run loaded with :func:`swarm_mj.outputs.arrays.load_run`).
 
     Args:
         result: The run.
@@ -287,8 +287,8 @@ def draw_frame(result: Any, k: int, centre: FloatArray, width: int, height: int,
     _text(frame, f"t = {float(result.times[k]):5.1f} s", 6, 6, scale=FONT_SCALE + 1)
     bar_m = step  # the scale bar is one grid step long
     bar_px = int(round(bar_m * scale))
-    r0, c1 = height - 3 * glyph_h - 6, width - 10
-    frame[r0 : r0 + 4, c1 - bar_px : c1] = TEXT_RGB
+    bar_r, bar_c = height - 3 * glyph_h - 6, width - 10  # ints: not the walls' pixel arrays r0, c1
+    frame[bar_r : bar_r + 4, bar_c - bar_px : bar_c] = TEXT_RGB
     text = f"{_label(bar_m, step)} m"
-    _text(frame, text, r0 - glyph_h - 4, c1 - bar_px // 2 - _text_width(text) // 2)
+    _text(frame, text, bar_r - glyph_h - 4, bar_c - bar_px // 2 - _text_width(text) // 2)
     return frame

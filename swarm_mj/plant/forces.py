@@ -10,11 +10,11 @@ robot's mass to get the force it writes into MuJoCo.
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
+from typing import cast
 
 import numpy as np
-from numpy.typing import NDArray
 
-FloatArray = NDArray[np.float64]
+from swarm_mj.types import FloatArray
 
 
 def paper_dynamics(v: FloatArray, coeffs: Mapping[str, float]) -> FloatArray:
@@ -68,7 +68,8 @@ def paper_disturbance(t: float, tau: FloatArray, coeffs: Mapping[str, float]) ->
     """
     wx = 0.1 * np.cos(5 * t) * np.sin(6 * t) + 0.2 * np.sin(9 * t)
     wy = 0.1 * np.cos(3 * t) * np.sin(6 * t) + 0.2 * np.cos(8 * t) ** 2
-    return coeffs["amplitude"] * tau[:, None] * np.array([wx, wy])[None, :]
+    # np.cos of a float: Any in numpy's stubs
+    return cast(FloatArray, coeffs["amplitude"] * tau[:, None] * np.array([wx, wy])[None, :])
 
 
 def no_disturbance(t: float, tau: FloatArray, coeffs: Mapping[str, float]) -> FloatArray:
@@ -113,5 +114,5 @@ class Plant:
 
     def accel(self, t: float, v: FloatArray) -> FloatArray:
         """f_i(v) + w_i(t), (N, 2), m/s^2 (the readable reference of the step loop's compiled
-        :class:`swarm_mj.plant_kernels.PlantKernel`)."""
+        :class:`swarm_mj.plant.kernels.PlantKernel`)."""
         return self._f(v, self.f_params) + self._w(t, self.tau, self.w_params)

@@ -2,11 +2,11 @@
 
 Each physics step (2 ms) the step loop writes the plant's unknown forces m (f_i(v) + w_i(t)) into
 ``data.qfrc_applied``, checks every speed against ``simulation.speed_limit`` and tallies the
-contacts. Written with numpy (:meth:`swarm_mj.plant.Plant.accel`, boolean masks, ``ufunc``
+contacts. Written with numpy (:meth:`swarm_mj.plant.forces.Plant.accel`, boolean masks, ``ufunc``
 reductions) that is about 25 µs of Python and temporary arrays per step at 100 robots, as much as
 MuJoCo's own step. These kernels do the same arithmetic in one pass over MuJoCo's arrays, in place,
-with no allocation. :mod:`swarm_mj.plant` stays the readable reference; ``tests/test_plant_kernels.py``
-holds the two equal to 1e-12 for every named model.
+with no allocation. :mod:`swarm_mj.plant.forces` stays the readable reference;
+``tests/plant/test_plant_kernels.py`` holds the two equal to 1e-12 for every named model.
 
 Pure numpy and numba: nothing here imports mujoco (the step loop passes MuJoCo's arrays in).
 """
@@ -14,17 +14,19 @@ Pure numpy and numba: nothing here imports mujoco (the step loop passes MuJoCo's
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 from numba import njit
 from numpy.typing import NDArray
 
 from swarm_mj import _jit_cache  # noqa: F401  (before any @njit: the kernels' cache stamp)
-from swarm_mj.plant import Plant
+from swarm_mj.plant.forces import Plant
+from swarm_mj.types import BoolArray, FloatArray, IntArray
 
-FloatArray = NDArray[np.float64]
+_AnyInts = NDArray[np.integer[Any]]  # MuJoCo's contact fields are int32, the robots' tables int64
 
-# Named models of swarm_mj.plant, as the kernel's switch values, and the order of their coefficients.
+# Named models of swarm_mj.plant.forces, as the kernel's switch values, and the order of their coefficients.
 DYNAMICS_KERNELS: dict[str, tuple[int, tuple[str, ...]]] = {
     "paper": (0, ("c_xx", "c_yyy", "c_x", "c_xxyy")),
     "linear_drag": (1, ("c",)),
@@ -37,8 +39,9 @@ DISTURBANCE_KERNELS: dict[str, tuple[int, tuple[str, ...]]] = {
 
 
 @njit(cache=True, nogil=True)
-def unknown_dynamics(f_model, f_c, vx, vy):  # pragma: no cover - compiled; tested against the reference
-    """f_i(v) of one robot, m/s^2 (:data:`swarm_mj.plant.DYNAMICS_MODELS`, as the switch values and
+def unknown_dynamics(f_model: int, f_c: FloatArray, vx: float, vy: float
+                     ) -> tuple[float, float]:  # pragma: no cover - compiled; tested against the reference
+    """f_i(v) of one robot, m/s^2 (:data:`swarm_mj.plant.forces.DYNAMICS_MODELS`, as the switch values and
     coefficients of :data:`DYNAMICS_KERNELS`); the metrics' kernel reads it too."""
     if f_model == 0:  # paper_dynamics
         # v_y^3 as two products: libm's pow costs 7x the whole rest of the loop here
@@ -50,10 +53,12 @@ def unknown_dynamics(f_model, f_c, vx, vy):  # pragma: no cover - compiled; test
 
 
 @njit(cache=True, nogil=True)
-def _write_forces(qfrc, qvel, dof, t, mass, f_model, f_c, w_model, w_c, tau, active, inert,
-                  damping):  # pragma: no cover - compiled; tested against the reference
+def _write_forces(qfrc: FloatArray, qvel: FloatArray, dof: IntArray, t: float, mass: float, f_model: int,
+                  f_c: FloatArray, w_model: int, w_c: FloatArray, tau: FloatArray, active: BoolArray,
+                  inert: BoolArray, damping: FloatArray
+                  ) -> None:  # pragma: no cover - compiled; tested against the reference
     """qfrc[dof[i]] = mass (f_i(v_i) + w_i(t)) for live robots, -mass damping_i v_i for inert ones,
-    0 for the others (see :meth:`swarm_mj.plant.Plant.accel` and the step loop's failure rules)."""
+    0 for the others (see :meth:`swarm_mj.plant.forces.Plant.accel` and the step loop's failure rules)."""
     wx = 0.0
     wy = 0.0
     if w_model == 0:  # paper_disturbance: the same products in the same order
@@ -84,7 +89,8 @@ def _write_forces(qfrc, qvel, dof, t, mass, f_model, f_c, w_model, w_c, tau, act
 
 
 @njit(cache=True, nogil=True)
-def speeds_within(qvel, dof, limit):  # pragma: no cover - compiled; tested against the reference
+def speeds_within(qvel: FloatArray, dof: IntArray,
+                  limit: float) -> bool:  # pragma: no cover - compiled; tested against the reference
     """True when every robot's speed ||v_i|| (its dofs ``dof`` (N, 2) in ``qvel``, m/s) is at most
     ``limit``; False on NaN (which fails the comparison). The step loop's guard of
     ``simulation.speed_limit``, every physics step; the same test as ``np.all(np.hypot(vx, vy) <=
@@ -99,7 +105,8 @@ def speeds_within(qvel, dof, limit):  # pragma: no cover - compiled; tested agai
 
 
 @njit(cache=True, nogil=True)
-def tally_contacts(geom, efc_address, efc_force, geom_robot):  # pragma: no cover - compiled
+def tally_contacts(geom: _AnyInts, efc_address: _AnyInts, efc_force: FloatArray,
+                   geom_robot: _AnyInts) -> tuple[int, int, float]:  # pragma: no cover - compiled
     """Robot-robot contacts, other contacts (robot-wall) and their total normal force, N.
 
     Args:

@@ -1,11 +1,11 @@
 """The step loop: the controller in MuJoCo's plain step loop, metrics, and the run result.
 
-Each control step reads qpos/qvel, asks the controller (:mod:`swarm_mj.control_api`; by default the
+Each control step reads qpos/qvel, asks the controller (:mod:`swarm_mj.law.api`; by default the
 paper's law, compiled) for forces from what the robots sense and writes them into ``data.ctrl``;
 each physics step writes the plant's unknown forces m (f_i(v) + w_i(t)) into
 ``data.qfrc_applied``, calls ``mj_step``, checks every speed and tallies the contacts. The
-per-physics-step work runs in compiled kernels (:mod:`swarm_mj.plant_kernels`) on MuJoCo's arrays,
-in place; :mod:`swarm_mj.plant` is their readable reference. No MuJoCo callbacks are used.
+per-physics-step work runs in compiled kernels (:mod:`swarm_mj.plant.kernels`) on MuJoCo's arrays,
+in place; :mod:`swarm_mj.plant.forces` is their readable reference. No MuJoCo callbacks are used.
 """
 
 from __future__ import annotations
@@ -14,27 +14,25 @@ import mmap
 import time as wallclock
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
-from typing import Any, Literal
+from typing import Any
 
 import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
-from swarm_mj import control_api as api
-from swarm_mj import regions
-from swarm_mj.config import Dynamics, FailEvent, Scenario, check_run
-from swarm_mj.events import Formations, choose_failures
-from swarm_mj.expectations import METRICS, CheckResult, Expectation, evaluate, parse_expectation
-from swarm_mj.initial import sample_initial_state
-from swarm_mj.metrics import CONTACT_METRICS, MetricSampler
-from swarm_mj.model import ModelIndex, compiled_model, index_model
-from swarm_mj.plant import Plant
-from swarm_mj.plant_kernels import PlantKernel, speeds_within, tally_contacts, warm_up
+from swarm_mj.geometry import regions
+from swarm_mj.law import api, paper_controller, registry
+from swarm_mj.metrics.sampler import CONTACT_METRICS, MetricSampler
+from swarm_mj.plant.forces import Plant
+from swarm_mj.plant.kernels import PlantKernel, speeds_within, tally_contacts, warm_up
+from swarm_mj.scenario.expectations import METRICS, CheckResult, Expectation, evaluate, parse_expectation
+from swarm_mj.scenario.load import check_run
+from swarm_mj.scenario.schema import FailEvent, Scenario
+from swarm_mj.types import Dynamics, FloatArray, RunStatus, StepName
+from swarm_mj.world.events import Formations, choose_failures
+from swarm_mj.world.initial import sample_initial_state
+from swarm_mj.world.model import ModelIndex, compiled_model, index_model
 
-FloatArray = NDArray[np.float64]
-Status = Literal["completed", "diverged", "interrupted"]
-StepName = api.StepName
-STEPS = api.STEPS
 ProgressFn = Callable[[float, float, dict[str, float]], None]
 
 _WARNINGS = (
@@ -54,7 +52,7 @@ class RunResult:
         positions: (T, N, 2), m.
         velocities: (T, N, 2), m/s.
         ref_positions: Reference point p_r, (T, 2), m.
-        region: Region parameters (a, b, a_in, b_in, angle) of :class:`swarm_mj.regions.Shape`,
+        region: Region parameters (a, b, a_in, b_in, angle) of :class:`swarm_mj.geometry.regions.Shape`,
             relative to p_r, (T, 5), m and rad.
         active: Robots alive (running and sensed), (T, N).
         group: Group index of each robot, (N,) (see ``scenario.group_list()`` for names, colours).
@@ -65,7 +63,7 @@ class RunResult:
             a compound region, its bounding circle (r, r, 0, 0, 0), r = :func:`regions.reach`.
         inert: Robots that failed inert (passive bodies), (T, N).
         ranges: Detection range d_i of each live robot, (T, N), m (0 when not live).
-        metrics: Metric name -> (T,) series (see :data:`swarm_mj.expectations.METRICS`).
+        metrics: Metric name -> (T,) series (see :data:`swarm_mj.scenario.expectations.METRICS`).
         checks: Outcome of each of the scenario's expectations.
         status: ``completed``, ``diverged`` or ``interrupted``.
         message: Why the run stopped early, or "".
@@ -91,7 +89,7 @@ class RunResult:
     inert: NDArray[np.bool_] = field(default_factory=lambda: np.zeros((0, 0), dtype=bool))
     ranges: FloatArray = field(default_factory=lambda: np.zeros((0, 0)))
     checks: list[CheckResult] = field(default_factory=list)
-    status: Status = "completed"
+    status: RunStatus = "completed"
     message: str = ""
     wall_time: float = 0.0
     cpu_time: float = 0.0
@@ -112,8 +110,9 @@ class RunResult:
         """True when the run completed and every expectation held."""
         return self.status == "completed" and all(c.passed for c in self.checks if c.applicable)
 
-    def window_means(self, window: float = 5.0) -> dict[str, list[float]]:
-        """Mean of every metric over consecutive windows [0, w), [w, 2w), ... of simulated time."""
+    def window_means(self, window: float = 5.0) -> dict[str, list[float | None]]:
+        """Mean of every metric over consecutive windows [0, w), [w, 2w), ... of simulated time
+        (None for a window without a defined value)."""
         if len(self.times) == 0:
             return {}
         bins = np.floor(self.times / window + 1e-9).astype(np.int64)
@@ -128,7 +127,7 @@ class RunResult:
 
     def summary(self) -> dict[str, Any]:
         """A JSON-ready summary: enough to repeat the run (scenario text, seed, versions)."""
-        from swarm_mj import __version__
+        from swarm_mj._version import __version__
 
         sim = self.scenario.simulation
         final = {k: _json_number(v[-1]) for k, v in self.metrics.items()} if len(self.times) else {}
@@ -218,12 +217,12 @@ class Simulation:
         dynamics: ``contact`` or ``ideal``; overrides ``simulation.dynamics``.
         seed: Overrides the scenario's seed.
         duration: Overrides ``simulation.duration``, s.
-        step: The paper law's control step: ``"compiled"`` (:func:`swarm_mj.compiled.step`, numba),
-            ``"numpy"`` (:func:`swarm_mj.controller.step`, the readable reference) or ``"deferred"``
-            (:func:`swarm_mj.compiled.step_deferred`: the weight update beside the next physics
+        step: The paper law's control step: ``"compiled"`` (:func:`swarm_mj.law.paper_compiled.step`, numba),
+            ``"numpy"`` (:func:`swarm_mj.law.paper.step`, the readable reference) or ``"deferred"``
+            (:func:`swarm_mj.law.paper_compiled.step_deferred`: the weight update beside the next physics
             steps, bit-identical to ``"compiled"``); the same law. It applies to a
-            :class:`~swarm_mj.control_api.PaperController` built without a step function of its own.
-        controller: The control law (:mod:`swarm_mj.control_api`): a controller object, a class or
+            :class:`~swarm_mj.law.paper_controller.PaperController` built without a step function of its own.
+        controller: The control law (:mod:`swarm_mj.law.api`): a controller object, a class or
             zero-argument factory, or a spec (``paper``, ``cheah2009``, ``package.module:Class``);
             None is the paper's law with the scenario's ``controller`` parameters.
     """
@@ -235,7 +234,7 @@ class Simulation:
         seed: int | None = None,
         duration: float | None = None,
         step: StepName = "compiled",
-        controller: api.ControllerLike | None = None,
+        controller: registry.ControllerLike | None = None,
     ) -> None:
         check_run(scenario, seed, duration, dynamics)  # overrides get the file's checks and limits
         sim = scenario.simulation
@@ -261,9 +260,10 @@ class Simulation:
         self.plant_kernel = PlantKernel(self.plant, scenario.robots.mass)
         warm_up()
         self.params = scenario.controller
-        self.controller = api.make_controller(api.PaperController if controller is None else controller)
-        if isinstance(self.controller, api.PaperController) and self.controller.step_fn is None:
-            self.controller.step_fn = api.control_step(step)
+        self.controller = registry.make_controller(
+            paper_controller.PaperController if controller is None else controller)
+        if isinstance(self.controller, paper_controller.PaperController) and self.controller.step_fn is None:
+            self.controller.step_fn = paper_controller.control_step(step)
         if hasattr(self.controller, "configure"):  # the paper law takes the scenario's parameters
             self.controller.configure(self.params)
         self.controller_name = api.controller_name(self.controller)
@@ -330,7 +330,7 @@ class Simulation:
 
     def _normal_force(self) -> float:
         """Total normal force of the current contacts, N (frictionless condim-1 rows: one each): the
-        readable reference of :func:`swarm_mj.plant_kernels.tally_contacts`."""
+        readable reference of :func:`swarm_mj.plant.kernels.tally_contacts`."""
         ncon = self.data.ncon
         rows = self.data.contact.efc_address[:ncon]
         return float(np.sum(self.data.efc_force[rows[rows >= 0]]))
@@ -412,7 +412,7 @@ class Simulation:
         # every samples_every-th control step and the last: at most this many samples
         store = _SampleStore(n_steps // self.control_every // samples_every + 2, sc.robots.count)
         series: dict[str, list[float]] = {k: [] for k in METRICS}
-        status: Status = "completed"
+        status: RunStatus = "completed"
         message = ""
         contacts = [0, 0]
         impulse = 0.0  # N s of normal contact force since the last sample
@@ -537,7 +537,8 @@ class Simulation:
         # samples that are whole, so that every array of the result has one row per time.
         whole = min(len(times), len(refs), len(shapes), len(regions_seen), store.count,
                     *(len(values) for values in series.values()))
-        for parts in (times, refs, shapes, regions_seen, *series.values()):
+        sampled: tuple[list[Any], ...] = (times, refs, shapes, regions_seen, *series.values())
+        for parts in sampled:
             del parts[whole:]
         store.count = whole
         if status == "interrupted":
@@ -579,7 +580,7 @@ def run_scenario(
     duration: float | None = None,
     progress: ProgressFn | None = None,
     step: StepName = "compiled",
-    controller: api.ControllerLike | None = None,
+    controller: registry.ControllerLike | None = None,
 ) -> RunResult:
     """Build the model, run the scenario and evaluate its expectations.
 

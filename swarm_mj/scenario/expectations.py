@@ -6,9 +6,9 @@ Pure python + numpy. Grammar (one check per string)::
 
 OP is one of ``>=``, ``>``, ``<=``, ``<``, ``==``. Without a time the check applies ``always``.
 ``at t=T`` uses the metric sample nearest to T; ``after t=T`` every sample with t >= T.
-The coverage metrics (:mod:`swarm_mj.coverage`) are evaluated at the samples an ``at`` check
+The coverage metrics (:mod:`swarm_mj.metrics.coverage`) are evaluated at the samples an ``at`` check
 names, at the last sample, every 2 s and (before a merge) every 0.5 s, and hold their value in
-between (:data:`swarm_mj.metrics.COVERAGE_PERIOD`).
+between (:data:`swarm_mj.metrics.sampler.COVERAGE_PERIOD`).
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ import operator
 import re
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
-from typing import Literal
+from typing import Literal, cast
 
 import numpy as np
 from numpy.typing import NDArray
@@ -147,7 +147,7 @@ def evaluate(
             return CheckResult(exp, False, None, None)  # the run ended before t
         idx = np.array([k])
     elif exp.mode == "after":
-        idx = np.flatnonzero(times >= exp.time - 1e-9)
+        idx = np.flatnonzero(times >= cast(float, exp.time) - 1e-9)  # "after t=T" always has its T
         if len(idx) == 0:
             return CheckResult(exp, False, None, None)
     elif exp.mode == "end":

@@ -10,15 +10,15 @@ process:
   loop's own steps (:class:`FloorProbe`): the same model, state, controls and contacts;
 - ``loop``: the whole swarm_mj step loop (controller, plant forces, guard, metrics, physics), less
   the probe's own cost;
-- the loop's parts, timed inside the loop over the whole run (:attr:`swarm_mj.sim.RunResult.timings`);
+- the loop's parts, timed inside the loop over the whole run (:attr:`swarm_mj.run.loop.RunResult.timings`);
 - ``record``: writing the run's ``.rrd``, per physics step of the run, less the fixed part that a
   file costs whatever its length (reported on its own, in ms per file; :func:`_record_costs`);
 - ``end of run``: what a run costs once at its end (its last physics step, the last control step and
   sample, with the coverage it always evaluates afresh, the result's arrays and the checks), in ms
   per run, on its own: charged to the steps, a short window would weigh it as if it came every
   window. The window then holds the coverage evaluations a run makes every
-  :data:`swarm_mj.metrics.COVERAGE_PERIOD` (2 s) at their own rate when ``seconds`` is a multiple of it
-  (the default 2 s: one).
+  :data:`swarm_mj.metrics.sampler.COVERAGE_PERIOD` (2 s) at their own rate when ``seconds`` is a
+  multiple of it (the default 2 s: one).
 
 Ratios to the floor are the headline: floor and loop are timed interleaved in one process, so load
 from other processes on a shared machine slows both alike. The real-time factor (simulated seconds
@@ -44,14 +44,15 @@ import tempfile
 import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import mujoco
 import numpy as np
-from numpy.typing import NDArray
 
-from swarm_mj.atomic import write_text
-from swarm_mj.config import (
+from swarm_mj.files.atomic import write_text
+from swarm_mj.law.params import ControllerParams
+from swarm_mj.run.loop import Simulation
+from swarm_mj.scenario.schema import (
     InitialConfig,
     ModelChoice,
     PlantConfig,
@@ -60,10 +61,7 @@ from swarm_mj.config import (
     Scenario,
     SimulationConfig,
 )
-from swarm_mj.controller import ControllerParams
-from swarm_mj.sim import Simulation
-
-FloatArray = NDArray[np.float64]
+from swarm_mj.types import FloatArray
 
 BASE_ROBOTS = 100
 BASE_AREA = 40.0  # m, side of the paper's start square for 100 robots
@@ -221,7 +219,7 @@ def _record_costs(result: Any, steps: int) -> dict[str, float]:
     Each file is written twice, in turn, and the faster write kept: one write each read the fixed
     part above the whole file once, with a 10,000-robot run on the machine's other core.
     """
-    from swarm_mj.record import write_rrd
+    from swarm_mj.outputs.record import write_rrd
 
     samples = max(len(result.times), 1)
     whole = fixed = float("inf")
@@ -259,7 +257,7 @@ def bench_size(n: int, seconds: float, repeats: int, warmup: float, packed: bool
         parts.append({k: v / whole for k, v in getattr(result, "timings", {}).items()})
 
     def median(key: str) -> float:
-        return statistics.median(r[key] for r in rows)
+        return cast(float, statistics.median(r[key] for r in rows))  # rows: _measure's dict[str, Any]
 
     ratio = statistics.median(r["loop_s"] / r["floor_s"] for r in rows)
     ratio_rec = statistics.median((r["loop_s"] + r["record_s"]) / r["floor_s"] for r in rows)
@@ -320,7 +318,7 @@ def solver_jam(solvers: Sequence[str] = ("CG", "Newton"), frictions: Sequence[fl
 
 
 def run_bench(sizes: Sequence[int], seconds: float = 2.0, repeats: int = 3, warmup: float = 1.0,
-              progress: Callable[[str], None] | None = None, packed: bool = False,
+              progress: Callable[[str], object] | None = None, packed: bool = False,
               controller: ControllerParams | None = None,
               overrides: dict[str, str] | None = None) -> dict[str, Any]:
     """Every size in ``sizes``; ``controller`` (from ``overrides``, kept in the JSON) replaces the

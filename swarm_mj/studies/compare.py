@@ -25,12 +25,12 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from swarm_mj.atomic import OutputsNotWritten, atomic_path, reason, write_text
-from swarm_mj.config import Scenario
-from swarm_mj.sim import RunResult, StepName, run_scenario
-from swarm_mj.walls import inside_walls, wall_bounds
+from swarm_mj.files.atomic import OutputsNotWritten, atomic_path, reason, write_text
+from swarm_mj.run.loop import RunResult, run_scenario
+from swarm_mj.scenario.schema import Scenario
+from swarm_mj.types import FloatArray, StepName
+from swarm_mj.world.walls import inside_walls, wall_bounds
 
-FloatArray = NDArray[np.float64]
 DYNAMICS = ("contact", "ideal")
 FORMED = 0.95  # inside fraction that counts as "formed"
 DIVERGENCE_MATTERS = 0.1  # m: mean |p_contact - p_ideal| from which the contact model matters
@@ -75,7 +75,7 @@ def _mean(series: FloatArray) -> float:
 
 
 def _check_times(scenario: Scenario) -> list[float]:
-    from swarm_mj.expectations import parse_expectation
+    from swarm_mj.scenario.expectations import parse_expectation
 
     times = [parse_expectation(e) for e in scenario.expect]
     return sorted({e.time for e in times if e.metric == "inside_fraction" and e.mode == "at" and e.time})
@@ -161,7 +161,7 @@ class Comparison:
         return out
 
 
-def _num(x: float) -> float:
+def _num(x: float | np.floating[Any]) -> float:  # np.nanmean's numpy scalars too
     return round(float(x), 6)
 
 
@@ -188,7 +188,7 @@ def compare(
     controller: str | None = None,
 ) -> Comparison:
     """Run every seed in both dynamics and collect the comparison (``step``: the paper law's
-    control step; ``controller``: a spec of :func:`swarm_mj.control_api.load_controller`, None is
+    control step; ``controller``: a spec of :func:`swarm_mj.law.registry.load_controller`, None is
     the paper law)."""
     rows = figures(scenario)
     values = {dyn: np.full((len(seeds), len(rows)), np.nan) for dyn in DYNAMICS}
@@ -284,7 +284,7 @@ def write_outputs(cmp: Comparison, out_dir: str | Path, record_every: int = 1) -
     Raises:
         OutputsNotWritten: Some outputs failed (it lists them and the ones written).
     """
-    from swarm_mj.record import write_comparison_rrd
+    from swarm_mj.outputs.record import write_comparison_rrd
 
     out = Path(out_dir)
     table = cmp.table()
@@ -416,7 +416,7 @@ def compare_controllers(
     scenario: Scenario, seeds: Sequence[int], controllers: Sequence[str],
     dynamics: Sequence[str] = DYNAMICS, progress: Callable[[str], None] | None = None,
 ) -> ControllerComparison:
-    """Run every seed under every controller (specs of :func:`swarm_mj.control_api.load_controller`,
+    """Run every seed under every controller (specs of :func:`swarm_mj.law.registry.load_controller`,
     a fresh controller per run) in every dynamics, from the same initial states."""
     rows = figures(scenario)
     values = {(c, d): np.full((len(seeds), len(rows)), np.nan) for c in controllers for d in dynamics}

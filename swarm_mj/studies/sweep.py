@@ -35,10 +35,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from swarm_mj.atomic import atomic_path, reason, write_text
-from swarm_mj.config import ScenarioError, parse_scenario
-from swarm_mj.control_api import STEPS
-from swarm_mj.expectations import METRICS
+from swarm_mj.files.atomic import atomic_path, reason, write_text
+from swarm_mj.scenario.expectations import METRICS
+from swarm_mj.scenario.load import parse_scenario
+from swarm_mj.scenario.schema import ScenarioError
+from swarm_mj.types import RUN_STATUSES, STEPS
 
 PR_SET_PDEATHSIG = 1  # linux/prctl.h: the signal a process gets when its parent dies
 PARENT_POLL = 0.5  # s between a worker's checks that its parent is alive
@@ -46,7 +47,7 @@ PARENT_POLL = 0.5  # s between a worker's checks that its parent is alive
 SCENARIO_COLUMN = "scenario"
 KEY_COLUMNS = ("seed", "dynamics", "step")
 RESULT_COLUMNS = ("status", "passed", "error", "wall_time")
-STATUSES = ("completed", "diverged", "interrupted", "error")
+STATUSES = (*RUN_STATUSES, "error")  # a run that raised is an error row
 DYNAMICS = ("contact", "ideal")
 CHECK_PREFIX, WORST_PREFIX = "check_", "worst_"
 _OPERATORS = ((">=", " ge "), ("<=", " le "), ("==", " eq "), ("!=", " ne "), (">", " gt "), ("<", " lt "))
@@ -108,7 +109,7 @@ def jobs(text: str, file: str, grid: dict[str, list[str]], seeds: Sequence[int],
          dynamics: Sequence[str], step: str = "compiled") -> list[Job]:
     """Every combination, each validated up front so that a bad value fails before any run."""
     keys = list(grid)
-    out = []
+    out: list[Job] = []
     for values in itertools.product(*(grid[k] for k in keys)):
         overrides = tuple(zip(keys, values, strict=True))
         parse_scenario(text, file, dict(overrides))  # raises ScenarioError naming key and value
@@ -118,7 +119,7 @@ def jobs(text: str, file: str, grid: dict[str, list[str]], seeds: Sequence[int],
 
 def run_job(job: Job) -> dict[str, Any]:
     """Run one job and return its row; any failure becomes the row's error, never an exception."""
-    from swarm_mj.sim import run_scenario
+    from swarm_mj.run.loop import run_scenario
 
     row: dict[str, Any] = {column_name(k): v for k, v in job.overrides}
     row.update(seed=job.seed, dynamics=job.dynamics, step=job.step)
@@ -410,7 +411,7 @@ class _Ray:
         self.ray = ray
         if not ray.is_initialized():
             ray.init(address=None if address == "local" else address, include_dashboard=False,
-                     log_to_driver=False, runtime_env={"py_modules": [str(Path(__file__).parent)]})
+                     log_to_driver=False, runtime_env={"py_modules": [str(Path(__file__).parent.parent)]})
         self.remote = ray.remote(run_job)
 
     def map_unordered(self, todo: list[Job]) -> Iterator[dict[str, Any]]:

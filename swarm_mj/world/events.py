@@ -17,7 +17,7 @@ circle with one reference:
   both ends), group g's reference is p_g' = (1 - s) p_g + s p_M, its reference velocity the exact
   derivative v_g' = (1 - s) v_g + s v_M + (ds/dt) (p_M - p_g), and its region the parameter
   interpolation of its own shape towards the merged circle (``Shape.lerp``; a compound region
-  blends its signed distance, :func:`swarm_mj.regions.lerp`). Objective functions
+  blends its signed distance, :func:`swarm_mj.geometry.regions.lerp`). Objective functions
   and their gradients therefore stay continuous.
 """
 
@@ -29,11 +29,9 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from swarm_mj import regions
-from swarm_mj.config import FailEvent, MergeEvent, Scenario
-
-FloatArray = NDArray[np.float64]
-IntArray = NDArray[np.int64]
+from swarm_mj.geometry import regions
+from swarm_mj.scenario.schema import FailEvent, MergeEvent, Scenario
+from swarm_mj.types import FloatArray, IntArray
 
 
 def smoothstep_rate(x: float) -> float:
@@ -181,8 +179,8 @@ class Formations:
         if all(m.start is None for m in self._merges):  # no group merging: each its own eq. (4)
             pv = [self._own_xy(g, t) for g in range(len(self.groups))]
             return np.array([p for p, _ in pv]), np.array([v for _, v in pv])
-        pv = [self.reference(g, t) for g in range(len(self.groups))]
-        return np.array([p for p, _ in pv]), np.array([v for _, v in pv])
+        refs = [self.reference(g, t) for g in range(len(self.groups))]  # arrays, not pv's float pairs
+        return np.array([p for p, _ in refs]), np.array([v for _, v in refs])
 
     def shapes(self, t: float) -> tuple[regions.Region, ...]:
         return tuple(self.shape(g, t) for g in range(len(self.groups)))

@@ -5,11 +5,9 @@ from __future__ import annotations
 from typing import NamedTuple
 
 import numpy as np
-from numpy.typing import NDArray
 
-from swarm_mj.config import Scenario
-
-FloatArray = NDArray[np.float64]
+from swarm_mj.scenario.schema import Scenario
+from swarm_mj.types import FloatArray
 
 
 class InitialState(NamedTuple):

@@ -44,15 +44,15 @@ import threading
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import Any, TypeVar, cast
 
 import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
-from swarm_mj.atomic import atomic_path, write_text
-from swarm_mj.config import Scenario
-from swarm_mj.initial import sample_initial_state
+from swarm_mj.files.atomic import atomic_path, write_text
+from swarm_mj.scenario.schema import Scenario
+from swarm_mj.world.initial import sample_initial_state
 
 LARGE_SWARM = 1000  # robots from which the compiled model is cached and the arena sized explicitly
 CACHE_FORMAT = 2  # bump when build_spec changes what it builds
@@ -89,7 +89,9 @@ def _signals_held(func: _F) -> _F:
             return func(*args, **kwargs)
         pending: list[int] = []
         kinds = (signal.SIGINT, signal.SIGTERM)
-        previous = {k: signal.signal(k, lambda signum, frame: pending.append(signum)) for k in kinds}
+        # keyed by the Signals, looked up by the plain int a handler is given (an IntEnum: equal)
+        previous: dict[int, Any] = {k: signal.signal(k, lambda signum, frame: pending.append(signum))
+                                    for k in kinds}
         try:
             return func(*args, **kwargs)
         finally:
@@ -259,7 +261,7 @@ def cache_dir() -> Path | None:
 
 
 def _versions() -> dict[str, object]:
-    from swarm_mj import __version__
+    from swarm_mj._version import __version__
 
     return {"cache_format": CACHE_FORMAT, "mujoco": mujoco.__version__, "swarm_mj": __version__}
 
@@ -342,7 +344,7 @@ class ModelIndex:
 
 def index_model(model: mujoco.MjModel, n_robots: int, n_walls: int) -> ModelIndex:
     def jid(name: str) -> int:
-        return mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, name)
+        return cast(int, mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, name))  # mujoco: untyped
 
     joints = np.array([[jid(f"robot{i}/x"), jid(f"robot{i}/y")] for i in range(n_robots)])
     ctrl = np.array([[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, f"robot{i}/u{a}")
@@ -365,7 +367,7 @@ def index_model(model: mujoco.MjModel, n_robots: int, n_walls: int) -> ModelInde
 
 def model_xml(scenario: Scenario) -> str:
     """The MJCF text of a scenario's model, as written to ``models/``."""
-    return build_spec(scenario).to_xml()
+    return cast(str, build_spec(scenario).to_xml())  # mujoco: untyped
 
 
 def write_model(scenario: Scenario, path: str | Path) -> Path:

@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import cast
 
 import numpy as np
 from numpy.typing import NDArray
 
-from swarm_mj.config import WallConfig
-
-FloatArray = NDArray[np.float64]
+from swarm_mj.scenario.schema import WallConfig
+from swarm_mj.types import FloatArray
 
 
 def wall_bounds(walls: Sequence[WallConfig]) -> tuple[FloatArray, FloatArray]:
@@ -22,4 +22,4 @@ def wall_bounds(walls: Sequence[WallConfig]) -> tuple[FloatArray, FloatArray]:
 def inside_walls(p: FloatArray, lo: FloatArray, hi: FloatArray) -> NDArray[np.bool_]:
     """Whether each point of p (..., 2) lies strictly inside each wall: (..., W)."""
     q = p[..., None, :]
-    return np.all((q > lo) & (q < hi), axis=-1)
+    return cast(NDArray[np.bool_], np.all((q > lo) & (q < hi), axis=-1))  # np.all(axis=): Any

@@ -1,4 +1,4 @@
-"""tools/fill_time.py, which set narrow_space_10k's holds: it reads a formation as filled exactly
+"""benchmarks/fill_time.py, which set narrow_space_10k's holds: it reads a formation as filled exactly
 when its largest empty circle comes, and stays, under the bound."""
 
 from __future__ import annotations
@@ -8,10 +8,11 @@ from pathlib import Path
 
 import numpy as np
 
-from swarm_mj import coverage, regions
-from swarm_mj.arrays import FORMAT_VERSION
+from swarm_mj.geometry import regions
+from swarm_mj.metrics import coverage
+from swarm_mj.outputs.arrays import FORMAT_VERSION
 
-TOOL = Path(__file__).resolve().parent.parent / "tools" / "fill_time.py"
+TOOL = Path(__file__).resolve().parents[2] / "benchmarks" / "fill_time.py"
 spec = importlib.util.spec_from_file_location("fill_time", TOOL)
 assert spec is not None and spec.loader is not None
 fill_time = importlib.util.module_from_spec(spec)

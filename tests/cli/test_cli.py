@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def _start(*args: str) -> subprocess.Popen[str]:
@@ -53,7 +53,7 @@ def test_help_explains_every_command():
 
 
 def test_rerun_from_summary_repeats_the_run_exactly(tmp_path):
-    from swarm_mj.cli import main
+    from swarm_mj.cli.commands import main
 
     summary = tmp_path / "s.json"
     # 3 s is shorter than the smoke checks (exit 1), but the summary is complete and repeatable
@@ -71,7 +71,7 @@ def test_version_names_the_package_and_its_engines(capsys):
     from importlib import metadata
 
     import swarm_mj
-    from swarm_mj.cli import main
+    from swarm_mj.cli.commands import main
 
     with pytest.raises(SystemExit) as exit_info:
         main(["--version"])
@@ -85,11 +85,11 @@ def test_shipped_scenarios_are_package_data_and_load_by_name():
     """The wheel carries swarm_mj/scenarios (pyproject package-data); it holds the top-level files."""
     import swarm_mj
     from swarm_mj import ScenarioError, load_scenario
-    from swarm_mj.config import SCENARIO_DIR
+    from swarm_mj.scenario.registry import SCENARIO_DIR
 
     package = Path(swarm_mj.__file__).resolve().parent
     assert SCENARIO_DIR.parent == package
-    top = Path(__file__).resolve().parent.parent / "scenarios"
+    top = Path(__file__).resolve().parents[2] / "scenarios"
     shipped = {p.name: p.read_bytes() for p in SCENARIO_DIR.glob("*.yaml")}
     assert shipped == {p.name: p.read_bytes() for p in top.glob("*.yaml")}
     assert load_scenario("smoke").robots.count == 12

@@ -6,7 +6,7 @@ import io
 
 import pytest
 
-from swarm_mj.progress import Progress, format_bar
+from swarm_mj.cli.progress import Progress, format_bar
 
 
 class _Terminal(io.StringIO):
@@ -42,7 +42,7 @@ def test_terminal_gets_one_redrawn_line_and_a_pipe_gets_plain_lines():
 
 def test_run_result_repr_is_short(tmp_path):
     from swarm_mj import load_scenario
-    from swarm_mj.sim import Simulation
+    from swarm_mj.run.loop import Simulation
 
     result = Simulation(load_scenario("smoke"), dynamics="ideal", duration=0.5).run()
     text = repr(result)
@@ -53,7 +53,7 @@ def test_run_result_repr_is_short(tmp_path):
 
 @pytest.mark.parametrize("quiet", [True, False])
 def test_cli_progress_on_a_pipe_is_no_bar(quiet, capsys):
-    from swarm_mj.cli import main
+    from swarm_mj.cli.commands import main
 
     args = ["run", "smoke", "--dynamics", "ideal", "--duration", "1"] + (["--quiet"] if quiet else [])
     assert main(args) in (0, 1)

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from swarm_mj.atomic import (
+from swarm_mj.files.atomic import (
     TEMPORARY_PATTERN,
     atomic_path,
     is_temporary,
@@ -22,7 +22,7 @@ from swarm_mj.atomic import (
     write_text,
 )
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_the_temporary_name_is_hidden_beside_the_file_and_matches_the_pattern(tmp_path: Path) -> None:
@@ -56,8 +56,8 @@ def _writer(path: Path) -> subprocess.Popen[str]:
     """A process that writes ``path`` through atomic_path and stops between the write and the rename."""
     code = textwrap.dedent(f"""
         import signal, sys, time
-        from swarm_mj.atomic import atomic_path
-        from swarm_mj.cli import _sigterm
+        from swarm_mj.files.atomic import atomic_path
+        from swarm_mj.cli.commands import _sigterm
         signal.signal(signal.SIGTERM, _sigterm)  # as the CLI does: SIGTERM -> KeyboardInterrupt
         with atomic_path({str(path)!r}) as tmp:
             tmp.write_text("new, not yet renamed")
@@ -131,14 +131,14 @@ def writers() -> dict[str, object]:
     from fixture_texts import ring_run
 
     from swarm_mj import parse_scenario
-    from swarm_mj.arrays import save_run
-    from swarm_mj.bench import write_bench
-    from swarm_mj.cli import _write_json
-    from swarm_mj.figure import draw_figure
-    from swarm_mj.model import write_model
-    from swarm_mj.record import write_comparison_rrd, write_rrd
-    from swarm_mj.sim import Simulation
-    from swarm_mj.sweep import _rewrite
+    from swarm_mj.cli.commands import _write_json
+    from swarm_mj.outputs.arrays import save_run
+    from swarm_mj.outputs.figure import draw_figure
+    from swarm_mj.outputs.record import write_comparison_rrd, write_rrd
+    from swarm_mj.run.loop import Simulation
+    from swarm_mj.studies.bench import write_bench
+    from swarm_mj.studies.sweep import _rewrite
+    from swarm_mj.world.model import write_model
 
     scenario = parse_scenario(ring_run("atomic_test", duration=0.3, hole=False), "t.yaml")
     result = Simulation(scenario, dynamics="ideal").run()
@@ -151,7 +151,7 @@ def writers() -> dict[str, object]:
         "model xml": lambda p: write_model(scenario, p),
         "sweep csv": lambda p: _rewrite(p, ["scenario", "seed"], [["x", "0"]]),
     }
-    from swarm_mj.video import write_video
+    from swarm_mj.outputs.video import write_video
 
     writers["figure png"] = lambda p: draw_figure(result, p)
     writers["video mp4"] = lambda p: write_video(result, p)

@@ -9,15 +9,15 @@ import numpy as np
 import pytest
 from references import lens_area
 
-from swarm_mj import controller as ctl
-from swarm_mj import regions
-from swarm_mj.config import load_scenario
+from swarm_mj.geometry import regions
+from swarm_mj.law import paper as ctl
+from swarm_mj.scenario.load import load_scenario
 
 SQUARE = regions.Polygon(((-5.0, -5.0), (5.0, -5.0), (5.0, 5.0), (-5.0, 5.0)))
 CRESCENT_SHARP = regions.Compound("difference", (regions.Disc(11.0), regions.Disc(9.0, (6.0, 0.0))), 0.0)
 CRESCENT = regions.Compound("difference", (regions.Disc(11.0), regions.Disc(9.0, (6.0, 0.0))), 1.0)
 UNION = regions.Compound("union", (regions.Disc(4.0, (-3.0, 0.0)), regions.Disc(4.0, (3.0, 0.0))), 1.0)
-CAR = load_scenario(__import__("pathlib").Path(__file__).resolve().parents[1]
+CAR = load_scenario(__import__("pathlib").Path(__file__).resolve().parents[2]
                     / "scenarios" / "shapes.yaml").regions[3].to_shape()
 COMPOUNDS = {"square": SQUARE, "crescent": CRESCENT, "union": UNION, "car": CAR,
              "blend": regions.lerp(regions.circle(10.0), CRESCENT, 0.4)}

@@ -3,7 +3,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from swarm_mj.neighbors import pairs_dense, pairs_grid
+from swarm_mj.geometry.neighbors import pairs_dense, pairs_grid
 
 
 def _as_set(i, j):
@@ -27,7 +27,7 @@ def test_pairs_at_exactly_the_range_are_neighbours():
 
 @pytest.mark.parametrize("k, n, cell", [(3000, 800, 1.0), (40000, 60, 0.5), (50, 5, 0.1)])
 def test_nearest_distance_is_exact(k, n, cell):
-    from swarm_mj.neighbors import nearest_distance
+    from swarm_mj.geometry.neighbors import nearest_distance
 
     rng = np.random.default_rng(k)
     points, sites = rng.uniform(-20, 20, (k, 2)), rng.uniform(-20, 20, (n, 2))

@@ -3,7 +3,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from swarm_mj import regions
+from swarm_mj.geometry import regions
 
 SHAPES = {
     "circle": regions.circle(10.0),
@@ -205,8 +205,9 @@ def test_grid_points_are_the_square_lattice_points_in_the_region():
 
 
 def test_the_grid_of_a_tiny_region_and_the_spacing_of_one_robot():
-    # (the largest empty circle moved to swarm_mj.coverage, where tests/test_coverage.py holds it
-    # to reference fills; the grid and the spacing it builds on stay here)
+    # (the largest empty circle moved to swarm_mj.metrics.coverage, where
+    # tests/metrics/test_coverage.py holds it to reference fills; the grid and the spacing it builds on
+    # stay here)
     tiny = regions.circle(0.4)
     np.testing.assert_allclose(regions.grid_points(tiny, 0.5), [[0.1, 0.1]], atol=1e-12)
     assert regions.expected_spacing(np.sqrt(3) / 2 * 9.0, 1) == pytest.approx(3.0)  # one robot

@@ -8,21 +8,16 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from swarm_mj import controller as ctl
-from swarm_mj import load_scenario, regions, run_scenario
-from swarm_mj.cli import main
-from swarm_mj.control_api import (
-    LAW_METRICS,
-    ControllerError,
-    PaperController,
-    RobotInfo,
-    Sensed,
-    load_controller,
-    make_controller,
-)
-from swarm_mj.sim import Simulation
+from swarm_mj import load_scenario, run_scenario
+from swarm_mj.cli.commands import main
+from swarm_mj.geometry import regions
+from swarm_mj.law import paper as ctl
+from swarm_mj.law.api import LAW_METRICS, ControllerError, RobotInfo, Sensed
+from swarm_mj.law.paper_controller import PaperController
+from swarm_mj.law.registry import load_controller, make_controller
+from swarm_mj.run.loop import Simulation
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 SMOKE = ROOT / "scenarios" / "smoke.yaml"
 
 
@@ -112,7 +107,7 @@ def test_checks_on_the_paper_laws_internals_are_na_for_a_controller_without_them
     paper = run_scenario(sc, duration=0.5)
     assert [c.verdict for c in paper.checks[:3]] == ["PASS"] * 3  # the paper law provides them
     assert main(["run", str(SMOKE), "--duration", "0.5", "--quiet", "--controller",
-                 "tests.test_control_api:_Still", "--set", "expect=[consensus_error <= 1 at end]"]) == 0
+                 "tests.law.test_api:_Still", "--set", "expect=[consensus_error <= 1 at end]"]) == 0
     assert "n/a (the controller _Still does not provide it)" in capsys.readouterr().out
 
 
@@ -127,9 +122,9 @@ def test_forces_of_the_wrong_shape_are_a_clear_error():
 
 @pytest.mark.parametrize(("spec", "message"), [
     ("no_such_module_xyz:Law", "module 'no_such_module_xyz' not found"),
-    ("swarm_mj.regions:NoSuchLaw", "'swarm_mj.regions' has no 'NoSuchLaw'"),
+    ("swarm_mj.geometry.regions:NoSuchLaw", "'swarm_mj.geometry.regions' has no 'NoSuchLaw'"),
     ("collections:OrderedDict", "OrderedDict is not a controller"),
-    ("swarm_mj.regions:Shape", "calling it without arguments failed"),
+    ("swarm_mj.geometry.regions:Shape", "calling it without arguments failed"),
     ("bogus", "use a built-in name (paper, cheah2009) or package.module:Class"),
 ])
 def test_a_bad_controller_spec_is_one_line_and_exit_2(spec, message, capsys):

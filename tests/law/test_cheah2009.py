@@ -3,9 +3,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from swarm_mj import load_scenario, regions, run_scenario
-from swarm_mj.cheah2009 import Cheah2009Controller, Cheah2009Params, interaction, region_error
-from swarm_mj.control_api import RobotInfo, Sensed
+from swarm_mj import load_scenario, run_scenario
+from swarm_mj.geometry import regions
+from swarm_mj.law.api import RobotInfo, Sensed
+from swarm_mj.law.cheah2009 import Cheah2009Controller, Cheah2009Params, interaction, region_error
 
 
 def test_region_error_is_eq_7_for_a_circle_zero_inside_and_pointing_out():

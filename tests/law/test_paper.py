@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 from chase import chase
 
-from swarm_mj import controller as ctl
-from swarm_mj import regions
+from swarm_mj.geometry import regions
+from swarm_mj.law import paper as ctl
 
 PARAMS = ctl.ControllerParams()
 # eq. (9)-(15) as written: one fixed detection range, the APF as a force
@@ -486,9 +486,9 @@ def test_adaptive_range_targets_in_corner_cases():
 def test_unit_disc_points_fill_the_disc_evenly():
     # the density estimate needs |disc & region| / |disc| from these points: the fraction of points
     # beyond a chord at distance s from the centre is the segment's area over pi
-    pts = ctl.unit_disc_points()
+    pts = regions.unit_disc_points()
     assert pts.shape == (256, 2) and np.all(np.hypot(pts[:, 0], pts[:, 1]) <= 1.0)
-    np.testing.assert_array_equal(pts, ctl.unit_disc_points())
+    np.testing.assert_array_equal(pts, regions.unit_disc_points())
     for angle in np.linspace(0.0, np.pi, 7):
         normal = np.array([np.cos(angle), np.sin(angle)])
         for s in (-0.6, -0.2, 0.0, 0.3, 0.7):

@@ -1,4 +1,5 @@
-"""The compiled control step (swarm_mj.compiled) against the readable reference (swarm_mj.controller).
+"""The compiled control step (swarm_mj.law.paper_compiled) against the readable reference
+(swarm_mj.law.paper).
 
 Closeness is max |a - b| / max(max |b|, 1e-300) over a whole output array (b the reference): the
 two differ only in summation order, so every array agrees to 1e-12 of its largest entry.
@@ -14,10 +15,12 @@ import numpy as np
 import pytest
 from chase import chase
 
-from swarm_mj import compiled, regions
-from swarm_mj import controller as ctl
-from swarm_mj.config import load_scenario, scenario_path
-from swarm_mj.sim import Simulation
+from swarm_mj.geometry import regions
+from swarm_mj.law import paper as ctl
+from swarm_mj.law import paper_compiled as compiled
+from swarm_mj.run.loop import Simulation
+from swarm_mj.scenario.load import load_scenario
+from swarm_mj.scenario.registry import scenario_path
 
 TOL = 1e-12
 FIELDS = ("u", "e_s", "f_hat", "degree", "ranges", "weight_norm_sq")
@@ -247,9 +250,9 @@ def test_disc_points_on_the_region_boundary_are_decided_as_the_reference_decides
         outer = j % 2 == 0
         a, b, limit = (ring.a, ring.b, 1.0 + tol) if outer else (ring.a_in, ring.b_in, 1.0 - tol)
         edge = ref + rot @ (limit * np.array([a * np.cos(theta), b * np.sin(theta)]))
-        k = (37 * j) % len(ctl._DISC)
-        rows.append(edge - h * ctl._DISC[k])  # so that disc point k lies on the edge
-        q = rot.T @ (rows[-1] + h * ctl._DISC[k] - ref)
+        k = (37 * j) % len(regions.UNIT_DISC)
+        rows.append(edge - h * regions.UNIT_DISC[k])  # so that disc point k lies on the edge
+        q = rot.T @ (rows[-1] + h * regions.UNIT_DISC[k] - ref)
         levels.append(abs(np.hypot(q[0] / a, q[1] / b) - limit))
     assert max(levels) < 1e-9  # within the sliver where the exact test decides
     p = np.array(rows)
@@ -307,10 +310,15 @@ def test_boundary_images_at_the_edge_of_a_robots_range_push_as_the_reference_pus
 _LOADS_IN_LOOP = """
 import json, sys
 from numba.core.dispatcher import Dispatcher
-from swarm_mj import compiled, metric_kernels, plant_kernels
-from swarm_mj.config import load_scenario, scenario_path
-from swarm_mj.sim import Simulation
-kernels = [k for module in (compiled, metric_kernels, plant_kernels) for k in vars(module).values()
+from swarm_mj.geometry import kernels as geometry_kernels
+from swarm_mj.law import paper_kernels
+from swarm_mj.metrics import kernels as metric_kernels
+from swarm_mj.plant import kernels as plant_kernels
+from swarm_mj.scenario.load import load_scenario
+from swarm_mj.scenario.registry import scenario_path
+from swarm_mj.run.loop import Simulation
+kernels = [k for module in (geometry_kernels, paper_kernels, metric_kernels, plant_kernels)
+           for k in vars(module).values()
            if isinstance(k, Dispatcher)]
 found = []
 for step in ("compiled", "deferred"):
@@ -421,16 +429,17 @@ def test_inconsistent_inputs_are_refused_not_read_out_of_bounds():
 
 
 def test_a_bad_step_name_is_refused():
-    from swarm_mj import cli, sim
-    from swarm_mj import control_api as api
+    from swarm_mj import types
+    from swarm_mj.cli import parser as cli
+    from swarm_mj.law import paper_controller as api
 
-    assert cli.STEPS == sim.STEPS
+    assert cli.STEPS == types.STEPS
     with pytest.raises(ValueError, match="step 'fast': use one of compiled, numpy"):
         api.control_step("fast")  # type: ignore[arg-type]
 
 
 def test_the_cli_offers_either_step(tmp_path, capsys):
-    from swarm_mj.cli import main
+    from swarm_mj.cli.commands import main
 
     for command in ("run", "compare", "sweep"):
         with pytest.raises(SystemExit):
@@ -475,7 +484,7 @@ def test_deferred_steps_leave_the_weights_of_the_plain_step(captured):
 def test_rerun_from_repeats_a_run_on_the_step_that_made_it(tmp_path, capsys):
     # a numpy-step run reproduces exactly only on the numpy step (the compiled one agrees to
     # rounding), so the summary names its step and rerun-from takes it; a bad step is one line
-    from swarm_mj.cli import main
+    from swarm_mj.cli.commands import main
 
     summary = tmp_path / "s.json"
     assert main(["run", "smoke", "--quiet", "--step", "numpy",

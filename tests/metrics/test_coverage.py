@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 from references import lens_area
 
-from swarm_mj import coverage as cv
-from swarm_mj import regions
+from swarm_mj.geometry import regions
+from swarm_mj.metrics import coverage as cv
 
 R, N = 10.0, 100
 CIRCLE = regions.circle(R)
@@ -437,7 +437,7 @@ def test_edge_corrected_density_of_a_disc_wholly_outside_is_floored_not_infinite
 
 
 def test_unit_disc_samples_the_disc_evenly():
-    d = cv._unit_disc()
+    d = regions.unit_disc_points()
     assert d.shape == (256, 2)
     r = np.hypot(d[:, 0], d[:, 1])
     assert np.all(r < 1.0)
@@ -448,8 +448,8 @@ def test_unit_disc_samples_the_disc_evenly():
         for h in (0.0, 0.3, 0.6):
             seg = (np.arccos(h) - h * np.sqrt(1 - h * h)) / np.pi
             assert np.mean(u > h) == pytest.approx(seg, abs=0.015)
-    assert cv._unit_disc(64).shape == (64, 2)
-    assert np.mean(np.hypot(*cv._unit_disc(64).T) ** 2) == pytest.approx(0.5, rel=1e-12)
+    assert regions.unit_disc_points(64).shape == (64, 2)
+    assert np.mean(np.hypot(*regions.unit_disc_points(64).T) ** 2) == pytest.approx(0.5, rel=1e-12)
 
 
 def test_density_ratio_against_the_dense_medians_and_its_boundaries():
@@ -526,9 +526,9 @@ def test_a_region_thinner_than_the_grid_reads_nan(count):
 def _shipped_compounds() -> dict[str, regions.Region]:
     from pathlib import Path
 
-    from swarm_mj.config import load_scenario
+    from swarm_mj.scenario.load import load_scenario
 
-    sc = load_scenario(Path(__file__).resolve().parents[1] / "scenarios" / "shapes.yaml")
+    sc = load_scenario(Path(__file__).resolve().parents[2] / "scenarios" / "shapes.yaml")
     return {"crescent": sc.regions[1].to_shape(), "heart": sc.regions[2].to_shape(),
             "car": sc.regions[3].to_shape()}
 

@@ -1,4 +1,4 @@
-"""The compiled per-sample metrics (swarm_mj.metric_kernels) against the numpy reference
+"""The compiled per-sample metrics (swarm_mj.metrics.kernels) against the numpy reference
 (MetricSampler.reference_values), on samples captured from real runs of shipped scenarios and on
 edge cases made from them; and coverage's compiled searches against numpy's.
 
@@ -14,14 +14,15 @@ import math
 import numpy as np
 import pytest
 
-from swarm_mj import coverage as cv
-from swarm_mj import metric_kernels as mk
-from swarm_mj import regions
-from swarm_mj.config import load_scenario, scenario_path
-from swarm_mj.metric_kernels import RESULT_NAMES
-from swarm_mj.metrics import Formation, MetricSampler, coverage
-from swarm_mj.neighbors import nearest_distance
-from swarm_mj.sim import Simulation
+from swarm_mj.geometry import regions
+from swarm_mj.geometry.neighbors import nearest_distance
+from swarm_mj.metrics import coverage as cv
+from swarm_mj.metrics import kernels as mk
+from swarm_mj.metrics.kernels import RESULT_NAMES
+from swarm_mj.metrics.sampler import Formation, MetricSampler, coverage
+from swarm_mj.run.loop import Simulation
+from swarm_mj.scenario.load import load_scenario
+from swarm_mj.scenario.registry import scenario_path
 
 TOL = 1e-12
 EXACT = {"inside_fraction", "max_violation", "min_distance", "wall_penetrations", "pillar_clearance",
@@ -314,7 +315,7 @@ def test_disc_shares_count_as_regions_inside_counts(shape):
     rng = np.random.default_rng(11)
     rel = rng.uniform(-9.0, 9.0, (3000, 2))
     r_k = rng.uniform(0.01, 3.0, 3000)
-    got = mk.disc_shares(shape, rel, r_k, cv._DISC)
+    got = mk.disc_shares(shape, rel, r_k, regions.UNIT_DISC)
     want = cv.disc_share_reference(shape, rel, r_k)
     np.testing.assert_array_equal(got, want)
     assert np.any(want == 0.0) and np.any(want == 1.0) and np.any((want > 0.0) & (want < 1.0))

@@ -8,15 +8,15 @@ import numpy as np
 import pytest
 from test_coverage import R, band, lattice_fill, rim_lined_band, rim_ring, sunflower, uniform_disc
 
-from swarm_mj import regions
-from swarm_mj.config import load_scenario
-from swarm_mj.controller import ControlOutput
-from swarm_mj.expectations import evaluate, parse_expectation
-from swarm_mj.metrics import Formation, MetricSampler, coverage
-from swarm_mj.plant import Plant
-from swarm_mj.sim import run_scenario
+from swarm_mj.geometry import regions
+from swarm_mj.law.paper import ControlOutput
+from swarm_mj.metrics.sampler import Formation, MetricSampler, coverage
+from swarm_mj.plant.forces import Plant
+from swarm_mj.run.loop import run_scenario
+from swarm_mj.scenario.expectations import evaluate, parse_expectation
+from swarm_mj.scenario.load import load_scenario
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 CIRCLE = regions.circle(R)
 
 
@@ -156,8 +156,8 @@ def test_coverage_at_the_checked_times_equals_coverage_evaluated_every_sample(mo
     """The lower coverage rate changes no check: with the checks at times off the 2 s grid (one
     on a tie between two samples), each check's outcome, observed value and time equal those of
     the same run with coverage evaluated at every sample."""
-    import swarm_mj.metrics as metrics
-    from swarm_mj.config import parse_scenario
+    import swarm_mj.metrics.sampler as metrics
+    from swarm_mj.scenario.load import parse_scenario
 
     text = (ROOT / "scenarios" / "smoke.yaml").read_text().split("expect:")[0] + "\n".join([
         "expect:",

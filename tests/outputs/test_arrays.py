@@ -10,8 +10,8 @@ import pytest
 from fixture_texts import ring_run
 
 from swarm_mj import parse_scenario
-from swarm_mj.arrays import load_run, save_run
-from swarm_mj.sim import RunResult, Simulation
+from swarm_mj.outputs.arrays import load_run, save_run
+from swarm_mj.run.loop import RunResult, Simulation
 
 TEXT = ring_run("arrays_test", seed=5, radius=0.25, wall_y=1.0, duration=0.5, hole=False)
 

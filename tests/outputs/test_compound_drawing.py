@@ -10,11 +10,12 @@ import pyarrow as pa
 import pytest
 from rerun.chunk import RrdReader
 
-from swarm_mj import parse_scenario, regions
-from swarm_mj.arrays import load_run, save_run
-from swarm_mj.figure import draw_figure, region_objects
-from swarm_mj.record import REGION, TIMELINE, write_rrd
-from swarm_mj.sim import RunResult, Simulation
+from swarm_mj import parse_scenario
+from swarm_mj.geometry import regions
+from swarm_mj.outputs.arrays import load_run, save_run
+from swarm_mj.outputs.figure import draw_figure, region_objects
+from swarm_mj.outputs.record import REGION, TIMELINE, write_rrd
+from swarm_mj.run.loop import RunResult, Simulation
 
 # Six robots for 1 s: a circle, then (blended from t = 0.3 s to 0.6 s) a union of two discs.
 TEXT = """
@@ -97,7 +98,7 @@ def test_recording_holds_the_compound_boundary(result: RunResult, tmp_path: Path
 
 
 def test_video_frame_draws_the_compound_boundary(result: RunResult) -> None:
-    from swarm_mj.video import draw_frame
+    from swarm_mj.outputs.video import draw_frame
 
     k = len(result.times) - 1
     centre, scale = result.ref_positions[k], 40.0
@@ -111,7 +112,7 @@ def test_video_frame_draws_the_compound_boundary(result: RunResult) -> None:
 
 
 def test_the_size_estimate_counts_the_compound_outlines(result: RunResult, tmp_path: Path) -> None:
-    from swarm_mj.record import estimated_bytes
+    from swarm_mj.outputs.record import estimated_bytes
 
     # at most twice the real size, or a write that fits would be refused as a full disk (as in
     # test_record); the outlines are most of this file, and an estimate that counts only the

@@ -11,9 +11,9 @@ import pytest
 from fixture_texts import ring_run
 
 from swarm_mj import parse_scenario
-from swarm_mj.arrays import load_run, save_run
-from swarm_mj.figure import DPI, FIGSIZE, TRAIL_SECONDS, draw_figure
-from swarm_mj.sim import RunResult, Simulation
+from swarm_mj.outputs.arrays import load_run, save_run
+from swarm_mj.outputs.figure import DPI, FIGSIZE, TRAIL_SECONDS, draw_figure
+from swarm_mj.run.loop import RunResult, Simulation
 
 TEXT = ring_run("figure_test", wall_x=9.0)
 
@@ -72,7 +72,7 @@ def test_robots_are_drawn_where_they_are_in_metres(
     # and on one scale for all panels.
     import matplotlib.pyplot as plt
 
-    from swarm_mj.figure import run_colors
+    from swarm_mj.outputs.figure import run_colors
 
     kept: list = []
     close = plt.close
@@ -125,8 +125,8 @@ def test_a_saved_run_keeps_its_scenarios_figure_times_for_the_figure_command(
 ) -> None:
     """`swarm-mj figure RUN.npz` draws the panels `run --figure` drew: the scenario's
     figure_times (those the run reached), not four evenly spaced ones."""
-    import swarm_mj.figure as figure_module
-    from swarm_mj.cli import main
+    import swarm_mj.outputs.figure as figure_module
+    from swarm_mj.cli.commands import main
 
     sc = parse_scenario(TEXT + "figure_times: [0.0, 0.4, 1.1, 1.5]\n", "t.yaml")
     run = tmp_path / "run.npz"

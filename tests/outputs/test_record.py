@@ -17,10 +17,9 @@ from fixture_texts import ring_run
 from rerun.chunk import RrdReader
 
 from swarm_mj import parse_scenario
-from swarm_mj.atomic import temporaries
-from swarm_mj.expectations import METRICS
-from swarm_mj.figure import region_boundaries
-from swarm_mj.record import (
+from swarm_mj.files.atomic import temporaries
+from swarm_mj.outputs.figure import region_boundaries
+from swarm_mj.outputs.record import (
     APPLICATION_ID,
     BOUNDARY_POINTS,
     EVENTS,
@@ -37,7 +36,8 @@ from swarm_mj.record import (
     recording_id,
     write_rrd,
 )
-from swarm_mj.sim import RunResult, Simulation
+from swarm_mj.run.loop import RunResult, Simulation
+from swarm_mj.scenario.expectations import METRICS
 
 # Six robots for 1.5 s; the circle turns into a ring from t = 0.5 s so the region has a hole at the
 # end; one wall far ahead of the start area.
@@ -243,7 +243,7 @@ def test_run_without_samples_is_readable(result: RunResult, tmp_path: Path) -> N
 
 
 def test_inactive_robots_are_grey(result: RunResult, tmp_path: Path) -> None:
-    from swarm_mj.figure import INACTIVE_RGBA, robot_colors
+    from swarm_mj.outputs.figure import INACTIVE_RGBA, robot_colors
 
     active = result.active.copy()
     active[100:, 0] = False  # robot 0 drops out at t = 1.0 s
@@ -298,7 +298,7 @@ def _blueprint_views(path: Path) -> dict[str, dict[str, Any]]:
 
 
 def test_blueprint_plots_metrics_by_kind_on_ranges_that_hold_them(rrd: Path, result: RunResult) -> None:
-    from swarm_mj.record import FRACTION_VIEWS, Y_RANGE_AFTER
+    from swarm_mj.outputs.record import FRACTION_VIEWS, Y_RANGE_AFTER
 
     views = _blueprint_views(rrd)
     plots = [v for v in views.values() if v.get("class") == "TimeSeries"]
@@ -336,7 +336,7 @@ def test_blueprint_world_view_frames_the_whole_run(rrd: Path, result: RunResult)
 
 
 def test_follow_view_is_centred_on_the_reference_and_holds_the_region(rrd: Path, result: RunResult) -> None:
-    from swarm_mj.record import FOLLOW
+    from swarm_mj.outputs.record import FOLLOW
 
     (view,) = [v for v in _blueprint_views(rrd).values() if v.get("origin") == FOLLOW]
     assert view["class"] == "2D" and view["contents"] == ["world/**"]  # the world, seen from p_r
@@ -364,7 +364,7 @@ def test_reference_region_and_walls_stand_out_on_the_dark_viewer(rrd: Path) -> N
 def test_legend_goes_where_the_data_leaves_room() -> None:
     from types import SimpleNamespace
 
-    from swarm_mj.record import legend_corner
+    from swarm_mj.outputs.record import legend_corner
 
     t = np.linspace(0.0, 10.0, 201)
     falling = SimpleNamespace(times=t, metrics={"e": 1.0 - t / 10.0})
@@ -378,7 +378,7 @@ def test_legend_goes_where_the_data_leaves_room() -> None:
 def test_the_size_estimate_guarding_a_full_disk_is_near_the_real_size(result: RunResult, rrd: Path) -> None:
     # _check_room refuses a write when the free space is below half the estimate, so the estimate
     # must not exceed twice the real size (or a write that fits would be refused).
-    from swarm_mj.record import estimated_bytes
+    from swarm_mj.outputs.record import estimated_bytes
 
     real = rrd.stat().st_size
     assert 0.5 * real <= estimated_bytes(result) <= 2.0 * real

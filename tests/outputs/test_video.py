@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from swarm_mj import parse_scenario
-from swarm_mj.atomic import temporaries
-from swarm_mj.sim import Simulation
+from swarm_mj.files.atomic import temporaries
+from swarm_mj.run.loop import Simulation
 
 imageio_ffmpeg = pytest.importorskip("imageio_ffmpeg")
 
@@ -20,7 +20,7 @@ simulation: {duration: 2.0}
 
 
 def test_video_has_one_frame_per_sample_interval(tmp_path):
-    from swarm_mj.video import write_video
+    from swarm_mj.outputs.video import write_video
 
     result = Simulation(parse_scenario(TEXT, "v.yaml")).run()
     path = write_video(result, tmp_path / "run.mp4", fps=10, speedup=1.0)
@@ -36,13 +36,13 @@ def moving_run():
 
 
 def _wall_pixels(frame):
-    from swarm_mj.figure import WALL_RGBA
+    from swarm_mj.outputs.figure import WALL_RGBA
 
     return np.argwhere(np.all(frame == np.array(WALL_RGBA[:3], dtype=np.uint8), axis=2))
 
 
 def test_world_view_keeps_the_walls_still_and_follow_view_keeps_the_reference_centred(moving_run):
-    from swarm_mj.video import draw_frame, frame_geometry
+    from swarm_mj.outputs.video import draw_frame, frame_geometry
 
     r = moving_run
     w, h, scale, centre = frame_geometry(r, "world")
@@ -64,7 +64,7 @@ def test_world_view_keeps_the_walls_still_and_follow_view_keeps_the_reference_ce
 
 
 def test_grid_step_is_round_and_the_scale_bar_is_one_step_long(moving_run):
-    from swarm_mj.video import TEXT_RGB, draw_frame, frame_geometry, grid_step, nice_step
+    from swarm_mj.outputs.video import TEXT_RGB, draw_frame, frame_geometry, grid_step, nice_step
 
     assert [nice_step(s, 6) for s in (6.0, 13.0, 40.0, 190.0, 0.9)] == [1.0, 2.0, 5.0, 20.0, 0.1]
     assert grid_step(40.0, 16.0) == 5.0  # a wide view: about ten labels along it, not twenty
@@ -81,14 +81,14 @@ def test_grid_step_is_round_and_the_scale_bar_is_one_step_long(moving_run):
 
 
 def test_video_view_must_be_known(moving_run, tmp_path):
-    from swarm_mj.video import write_video
+    from swarm_mj.outputs.video import write_video
 
     with pytest.raises(ValueError, match="follow, world"):
         write_video(moving_run, tmp_path / "x.mp4", view="orbit")
 
 
 def test_world_video_has_the_run_shape(moving_run, tmp_path):
-    from swarm_mj.video import frame_geometry, write_video
+    from swarm_mj.outputs.video import frame_geometry, write_video
 
     path = write_video(moving_run, tmp_path / "world.mp4", fps=10, speedup=1.0, view="world")
     reader = imageio_ffmpeg.read_frames(str(path))

@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 from swarm_mj import load_scenario
-from swarm_mj.plant import DISTURBANCE_MODELS, DYNAMICS_MODELS, Plant
+from swarm_mj.plant.forces import DISTURBANCE_MODELS, DYNAMICS_MODELS, Plant
 
 # velocities chosen so that every term matters and no two powers coincide (|v| != 0, 1)
 VELOCITIES = [(1.5, -2.0), (-0.7, 3.0), (2.5, 0.4), (-3.2, -1.3)]
@@ -107,7 +107,7 @@ def test_accel_is_f_plus_w_and_the_other_models_are_what_they_say():
 def test_shipped_scenarios_use_the_papers_plant():
     from pathlib import Path
 
-    sc = load_scenario(Path(__file__).resolve().parent.parent / "scenarios" / "narrow_space.yaml")
+    sc = load_scenario(Path(__file__).resolve().parents[2] / "scenarios" / "narrow_space.yaml")
     pl = sc.plant
     plant = Plant(pl.dynamics.model, pl.dynamics.params, pl.disturbance.model, pl.disturbance.params,
                   np.array([0.4]))

@@ -1,6 +1,6 @@
 """The compiled per-physics-step kernels against their readable numpy references.
 
-``swarm_mj.plant.Plant.accel`` (with the step loop's failure rules), the guard's
+``swarm_mj.plant.forces.Plant.accel`` (with the step loop's failure rules), the guard's
 ``qvel.max() <= limit and -qvel.min() <= limit`` and the loop's contact counts and normal force
 (``Simulation._contacts``, ``Simulation._normal_force``) are the references.
 """
@@ -14,15 +14,15 @@ import numpy as np
 import pytest
 
 from swarm_mj import load_scenario
-from swarm_mj.plant import DISTURBANCE_MODELS, DYNAMICS_MODELS, Plant
-from swarm_mj.plant_kernels import (
+from swarm_mj.plant.forces import DISTURBANCE_MODELS, DYNAMICS_MODELS, Plant
+from swarm_mj.plant.kernels import (
     DISTURBANCE_KERNELS,
     DYNAMICS_KERNELS,
     PlantKernel,
     speeds_within,
     tally_contacts,
 )
-from swarm_mj.sim import Simulation
+from swarm_mj.run.loop import Simulation
 
 # Parameters off the defaults, so that a coefficient read from the wrong slot shows.
 PARAMS = {"paper": {"c_xx": 0.03, "c_yyy": -0.07, "c_x": 0.2, "c_xxyy": 0.011},

@@ -20,10 +20,10 @@ from pathlib import Path
 
 import pytest
 
-from swarm_mj.atomic import temporaries
-from swarm_mj.cli import main
+from swarm_mj.cli.commands import main
+from swarm_mj.files.atomic import temporaries
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 
 SMALL = """
 name: small
@@ -111,7 +111,8 @@ def saved_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 def _no_simulation(monkeypatch: pytest.MonkeyPatch) -> None:
     """Make any simulation (run, bench, compare) or sweep fail the test: the refusal must come first."""
-    from swarm_mj import sim, sweep
+    from swarm_mj.run import loop as sim
+    from swarm_mj.studies import sweep
 
     def refuse(*args: object, **kwargs: object) -> None:
         raise AssertionError("a simulation started before the output path was checked")
@@ -197,7 +198,7 @@ def test_a_full_disk_loses_one_output_and_keeps_the_others(
     if flag != "--summary":
         assert json.loads(paths["--summary"].read_text())["status"] == "completed"
     if flag != "--save":
-        from swarm_mj.arrays import load_run
+        from swarm_mj.outputs.arrays import load_run
 
         assert load_run(paths["--save"]).positions.shape[1] == 4
     if flag != "--rrd":
@@ -211,7 +212,7 @@ def test_a_full_disk_loses_one_output_and_keeps_the_others(
 def test_a_full_disk_fails_model_bench_and_compare_outputs_in_one_line_each(
     full_disk: Path, small: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    from swarm_mj import bench
+    from swarm_mj.studies import bench
 
     capsys.readouterr()
     assert main(["model", str(small), "-o", str(full_disk / "m.xml")]) == 1
@@ -237,7 +238,7 @@ def _rows(path: Path) -> list[str]:
 def test_a_full_disk_mid_sweep_keeps_whole_rows_and_resumes(tmp_path: Path) -> None:
     """A page for the header and two rows: the third row fails, is cut back off, and the sweep stops
     with an OSError; once there is room the same sweep runs only what is missing."""
-    from swarm_mj.sweep import load_sweep, read_table, sweep
+    from swarm_mj.studies.sweep import load_sweep, read_table, sweep
 
     disk = tmp_path / "disk"
     _mount(disk, "size=64k")
@@ -284,7 +285,7 @@ def _alive(pid: int) -> bool:
 
 @pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads processes from /proc (Linux)")
 def test_sigkill_of_the_sweeps_parent_stops_its_workers_and_loses_no_row(tmp_path: Path) -> None:
-    from swarm_mj.sweep import load_sweep, read_table, sweep
+    from swarm_mj.studies.sweep import load_sweep, read_table, sweep
 
     text = SMALL.replace("duration: 0.5", "duration: 10.0")  # about 1-2 s of wall time per run
     scenario, out = tmp_path / "long.yaml", tmp_path / "s.csv"
@@ -327,8 +328,8 @@ def test_a_recording_that_runs_out_of_room_is_one_oserror_and_no_file(
     from fixture_texts import ring_run
 
     from swarm_mj import parse_scenario
-    from swarm_mj.record import write_rrd
-    from swarm_mj.sim import Simulation
+    from swarm_mj.outputs.record import write_rrd
+    from swarm_mj.run.loop import Simulation
 
     result = Simulation(parse_scenario(ring_run("full_rrd", duration=1.0, hole=False), "t.yaml")).run()
     disk = tmp_path / "disk"

@@ -6,11 +6,11 @@ import mujoco
 import numpy as np
 import pytest
 
-from swarm_mj import controller as ctl
 from swarm_mj import parse_scenario
-from swarm_mj.initial import sample_initial_state
-from swarm_mj.plant import Plant
-from swarm_mj.sim import Simulation
+from swarm_mj.law import paper as ctl
+from swarm_mj.plant.forces import Plant
+from swarm_mj.run.loop import Simulation
+from swarm_mj.world.initial import sample_initial_state
 
 
 def _reference_run(sc):
@@ -213,7 +213,7 @@ def test_the_physics_step_guard_bounds_each_robots_speed_not_its_components(smal
 def test_a_mujoco_fatal_error_ends_the_run_as_diverged(small, monkeypatch):
     import mujoco
 
-    from swarm_mj import sim as sim_module
+    from swarm_mj.run import loop as sim_module
 
     calls = {"n": 0}
     step = mujoco.mj_step
@@ -308,7 +308,7 @@ class _BreaksMidway(dict):
 def test_a_ctrl_c_inside_a_sample_keeps_whole_samples_only(head_on_text, monkeypatch, where):
     # The interrupt lands after the sample's time is stored and before the rest: the result keeps
     # the samples that are whole, one row of every array per time (the recording needs it).
-    import swarm_mj.sim as sim_module
+    import swarm_mj.run.loop as sim_module
 
     sim = Simulation(parse_scenario(head_on_text, "headon.yaml"))
     calls = {"n": 0}
@@ -344,7 +344,7 @@ def test_a_ctrl_c_inside_a_sample_keeps_whole_samples_only(head_on_text, monkeyp
                                                  ("0.005", "whole multiple of control_period"),
                                                  ("100", "must not exceed duration")])
 def test_a_sample_period_that_does_not_fit_is_refused(small_text, value, allowed):
-    from swarm_mj.config import ScenarioError
+    from swarm_mj.scenario.schema import ScenarioError
 
     with pytest.raises(ScenarioError) as err:
         parse_scenario(small_text, "small.yaml", {"simulation.sample_period": value})
@@ -354,7 +354,7 @@ def test_a_sample_period_that_does_not_fit_is_refused(small_text, value, allowed
 
 
 def test_a_sample_period_divides_the_memory_of_the_kept_samples(small_text):
-    from swarm_mj.config import estimate_memory
+    from swarm_mj.scenario.budget import estimate_memory
 
     every = estimate_memory(parse_scenario(small_text, "s.yaml"))["recorded samples"]
     tenth = estimate_memory(parse_scenario(small_text, "s.yaml", {"simulation.sample_period": "0.1"}))

@@ -9,9 +9,9 @@ import pytest
 import yaml
 
 from swarm_mj import ScenarioError, load_scenario
-from swarm_mj.cli import main
-from swarm_mj.config import kernels_load
-from swarm_mj.inputs import LIMITS
+from swarm_mj.cli.commands import main
+from swarm_mj.files.inputs import LIMITS
+from swarm_mj.scenario.budget import kernels_load
 
 CORPUS = Path(__file__).resolve().parent / "bad_scenarios"
 EXPECTED: dict[str, str] = yaml.safe_load((CORPUS / "expected.yaml").read_text())

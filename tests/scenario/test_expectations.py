@@ -12,7 +12,7 @@ import math
 import numpy as np
 import pytest
 
-from swarm_mj.expectations import METRICS, evaluate, parse_expectation
+from swarm_mj.scenario.expectations import METRICS, evaluate, parse_expectation
 
 TIMES = np.round(np.arange(11) * 0.1, 10)  # 0.0, 0.1, ..., 1.0 s
 #                   t = 0.0  0.1  0.2  0.3  0.4  0.5  0.6  0.7  0.8  0.9  1.0

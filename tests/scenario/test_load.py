@@ -7,9 +7,9 @@ from pathlib import Path
 import pytest
 
 from swarm_mj import ScenarioError, load_scenario, parse_scenario
-from swarm_mj.cli import main
+from swarm_mj.cli.commands import main
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 GOOD = (ROOT / "scenarios" / "narrow_space.yaml").read_text()
 
 # (YAML text, pattern the message must match)
@@ -107,8 +107,8 @@ def test_compound_regions_convert_to_their_parts():
     """A union of a rotated box and an offset circle, as the distances of their parts say."""
     import numpy as np
 
-    from swarm_mj import regions
-    from swarm_mj.config import parse_scenario
+    from swarm_mj.geometry import regions
+    from swarm_mj.scenario.load import parse_scenario
 
     text = """
 robots: {count: 6, radius: 0.2}
@@ -137,8 +137,8 @@ simulation: {duration: 1.0}
 def test_paper_shapes_stay_basic_and_ellipse_parts_are_fine_polygons():
     import numpy as np
 
-    from swarm_mj import regions
-    from swarm_mj.config import RegionConfig
+    from swarm_mj.geometry import regions
+    from swarm_mj.scenario.schema import RegionConfig
 
     assert RegionConfig(shape="ellipse", radii=(18.0, 5.0)).to_shape() == regions.ellipse(18.0, 5.0)
     part = RegionConfig(shape="ellipse", radii=(4.0, 2.0), center=(1.0, 1.0)).to_part()

@@ -7,7 +7,9 @@ import time
 
 import numpy as np
 
-from swarm_mj.bench import (
+from swarm_mj.law.params import ControllerParams
+from swarm_mj.run.loop import Simulation
+from swarm_mj.studies.bench import (
     PACKED_SPACING,
     PACKED_YIELD_CLEARANCE,
     FloorProbe,
@@ -18,8 +20,6 @@ from swarm_mj.bench import (
     scaled_scenario,
     write_bench,
 )
-from swarm_mj.controller import ControllerParams
-from swarm_mj.sim import Simulation
 
 
 def test_scaled_scenario_keeps_the_paper_density():
@@ -53,7 +53,7 @@ def test_the_runs_end_is_timed_on_its_own_not_charged_to_its_steps(monkeypatch):
     # A run's end (its last sample's fresh coverage, the result's arrays, the checks) comes once a
     # run; in a short window it would weigh as if it came every window. Planted: 0.2 s of CPU in
     # the checks, which run after the last physics step.
-    import swarm_mj.sim as sim_module
+    import swarm_mj.run.loop as sim_module
 
     burn_s = 0.2
     real_check = sim_module.Simulation._check
@@ -114,8 +114,8 @@ def test_the_packed_bench_starts_the_swarm_in_contact_inside_its_circle_and_time
 
 
 def test_bench_packed_with_set_keeps_the_packed_clearance_unless_it_is_set(monkeypatch, tmp_path):
-    import swarm_mj.bench as bench
-    from swarm_mj.cli import main
+    import swarm_mj.studies.bench as bench
+    from swarm_mj.cli.commands import main
 
     seen = []
 
@@ -137,8 +137,8 @@ def test_bench_packed_with_set_keeps_the_packed_clearance_unless_it_is_set(monke
 
 
 def test_a_bench_run_that_stops_before_its_window_is_one_line_and_exit_1(monkeypatch, capsys, tmp_path):
-    import swarm_mj.bench as bench
-    from swarm_mj.cli import main
+    import swarm_mj.studies.bench as bench
+    from swarm_mj.cli.commands import main
 
     def stopped(*args, **kwargs):
         raise RuntimeError("bench run with 12 robots: nothing timed (diverged at t=0.5 s: ...)")
@@ -151,8 +151,8 @@ def test_a_bench_run_that_stops_before_its_window_is_one_line_and_exit_1(monkeyp
 
 
 def test_bench_set_replaces_the_law_parameters_and_refuses_other_sections(monkeypatch, capsys, tmp_path):
-    import swarm_mj.bench as bench
-    from swarm_mj.cli import main
+    import swarm_mj.studies.bench as bench
+    from swarm_mj.cli.commands import main
 
     seen = {}
 

@@ -7,8 +7,8 @@ import numpy as np
 from rerun.chunk import RrdReader
 
 from swarm_mj import parse_scenario
-from swarm_mj import sim as sim_module
-from swarm_mj.compare import compare, divergence, write_outputs
+from swarm_mj.run import loop as sim_module
+from swarm_mj.studies.compare import compare, divergence, write_outputs
 
 FAR_APART = """
 robots: {count: 5, radius: 0.2}

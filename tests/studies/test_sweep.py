@@ -5,7 +5,7 @@ import csv
 import pytest
 
 from swarm_mj import ScenarioError
-from swarm_mj.sweep import jobs, load_sweep, parse_grid, run_job, split_values, summarize, sweep
+from swarm_mj.studies.sweep import jobs, load_sweep, parse_grid, run_job, split_values, summarize, sweep
 
 TEXT = """
 robots: {count: 4, radius: 0.2}
@@ -91,7 +91,7 @@ def test_an_interrupted_row_is_run_again_on_resume(tmp_path):
 
 
 def test_column_names_are_snake_case():
-    from swarm_mj.sweep import column_name
+    from swarm_mj.studies.sweep import column_name
 
     assert column_name("inside_fraction >= 0.95 at t=6") == "inside_fraction_ge_0_95_at_t_6"
     assert column_name("min_distance > 0.4 after t=2") == "min_distance_gt_0_4_after_t_2"
@@ -103,7 +103,7 @@ def test_column_names_are_snake_case():
 def test_the_table_is_tidy_sorted_and_one_call_from_python(tmp_path):
     import re
 
-    from swarm_mj.sweep import load_sweep
+    from swarm_mj.studies.sweep import load_sweep
 
     out = tmp_path / "s.csv"
     grid = {"controller.k_v": ["10.0", "8.0"]}
@@ -124,7 +124,7 @@ def test_the_table_is_tidy_sorted_and_one_call_from_python(tmp_path):
 
 def test_load_sweep_frame_is_a_dataframe(tmp_path):
     pd = pytest.importorskip("pandas")
-    from swarm_mj.sweep import load_sweep, load_sweep_frame
+    from swarm_mj.studies.sweep import load_sweep, load_sweep_frame
 
     out = tmp_path / "s.csv"
     sweep(TEXT, "t.yaml", {}, [0, 1], ["ideal"], out, workers=1)
@@ -142,8 +142,8 @@ def three_rows(tmp_path):
 
 @pytest.mark.parametrize("cut", ["half the last line", "inside the last field"])
 def test_a_cut_last_line_is_dropped_and_run_again_never_glued(three_rows, cut):
-    from swarm_mj.atomic import temporaries
-    from swarm_mj.sweep import load_sweep, read_table
+    from swarm_mj.files.atomic import temporaries
+    from swarm_mj.studies.sweep import load_sweep, read_table
 
     data = three_rows.read_bytes()
     whole = data.rstrip(b"\n").rsplit(b"\n", 1)[0] + b"\n"  # the file without its last row
@@ -168,8 +168,8 @@ def test_a_cut_last_line_is_dropped_and_run_again_never_glued(three_rows, cut):
 
 
 def test_garbage_lines_are_refused_never_counted(three_rows, capsys):
-    from swarm_mj.cli import main
-    from swarm_mj.sweep import load_sweep
+    from swarm_mj.cli.commands import main
+    from swarm_mj.studies.sweep import load_sweep
 
     before = three_rows.read_bytes()
     three_rows.write_bytes(before + b"garbage that is no row\n1,2,3\n")
@@ -232,7 +232,7 @@ def test_a_cut_header_starts_the_file_again(tmp_path):
 def test_a_check_that_cannot_apply_is_n_a_in_the_csv_and_the_sweep_reads_and_resumes_it(tmp_path):
     # contacts do not exist in the ideal dynamics: the check is n/a there, and the file that holds
     # it is the sweep's own (read back, summarised and resumed), not a foreign one
-    from swarm_mj.sweep import load_sweep
+    from swarm_mj.studies.sweep import load_sweep
 
     text = TEXT.replace('expect: ["min_distance > 0.4 always"]',
                         'expect: ["min_distance > 0.4 always", "robot_robot_contacts == 0 always"]')

@@ -11,13 +11,14 @@ import numpy as np
 import pytest
 from references import lens_area
 
-from swarm_mj import ScenarioError, load_scenario, parse_scenario, regions, run_scenario
-from swarm_mj import controller as ctl
-from swarm_mj.events import Formations, choose_failures
-from swarm_mj.initial import sample_initial_state
-from swarm_mj.sim import Simulation
+from swarm_mj import ScenarioError, load_scenario, parse_scenario, run_scenario
+from swarm_mj.geometry import regions
+from swarm_mj.law import paper as ctl
+from swarm_mj.run.loop import Simulation
+from swarm_mj.world.events import Formations, choose_failures
+from swarm_mj.world.initial import sample_initial_state
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 
 TWO_GROUPS = textwrap.dedent("""
 robots: {count: 12, radius: 0.2}

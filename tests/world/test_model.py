@@ -8,11 +8,11 @@ import pytest
 from shipped import SHIPPED, is_large, shipped_params
 
 from swarm_mj import load_scenario, parse_scenario
-from swarm_mj.cli import main
-from swarm_mj.model import build_spec, index_model, model_xml
-from swarm_mj.neighbors import neighbor_pairs
+from swarm_mj.cli.commands import main
+from swarm_mj.geometry.neighbors import neighbor_pairs
+from swarm_mj.world.model import build_spec, index_model, model_xml
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 
 WALLED = """
 robots: {count: 3, radius: 0.25, mass: 2.0, force_limit: 12.0}
@@ -127,9 +127,9 @@ def test_qpos_is_the_world_position_and_the_camera_follows_the_swarm():
 
 
 def test_large_models_are_cached_and_the_cached_one_runs_the_same(tmp_path, monkeypatch):
-    from swarm_mj.bench import scaled_scenario
-    from swarm_mj.model import LARGE_SWARM, compiled_model
-    from swarm_mj.sim import Simulation
+    from swarm_mj.run.loop import Simulation
+    from swarm_mj.studies.bench import scaled_scenario
+    from swarm_mj.world.model import LARGE_SWARM, compiled_model
 
     monkeypatch.setenv("SWARM_MJ_CACHE", str(tmp_path))
     sc = scaled_scenario(LARGE_SWARM, 0.05)
@@ -159,7 +159,7 @@ def test_large_models_are_cached_and_the_cached_one_runs_the_same(tmp_path, monk
 @pytest.fixture
 def small_cache(tmp_path, monkeypatch):
     """A cache in tmp_path that serves swarms from 3 robots, so that the tests compile small models."""
-    from swarm_mj import model
+    from swarm_mj.world import model
 
     monkeypatch.setenv("SWARM_MJ_CACHE", str(tmp_path))
     monkeypatch.setattr(model, "LARGE_SWARM", 3)
@@ -171,7 +171,7 @@ def test_a_cache_entry_is_its_model_and_a_sidecar_that_vouches_for_it(small_cach
     import json
 
     from swarm_mj import __version__
-    from swarm_mj.model import compiled_model
+    from swarm_mj.world.model import compiled_model
 
     sc = parse_scenario(WALLED, "w.yaml")
     fresh = compiled_model(sc)
@@ -187,7 +187,7 @@ def test_a_cache_entry_is_its_model_and_a_sidecar_that_vouches_for_it(small_cach
 def test_a_damaged_or_stale_entry_is_rebuilt_not_loaded(small_cache, damage):
     import json
 
-    from swarm_mj.model import compiled_model
+    from swarm_mj.world.model import compiled_model
 
     sc = parse_scenario(WALLED, "w.yaml")
     fresh = compiled_model(sc)
@@ -215,7 +215,7 @@ def test_a_damaged_or_stale_entry_is_rebuilt_not_loaded(small_cache, damage):
 
 
 def test_the_cache_can_be_turned_off(small_cache, monkeypatch):
-    from swarm_mj.model import compiled_model
+    from swarm_mj.world.model import compiled_model
 
     monkeypatch.setenv("SWARM_MJ_CACHE", "off")
     assert compiled_model(parse_scenario(WALLED, "w.yaml")).nbody == 6  # robots, wall, swarm, world
@@ -229,7 +229,7 @@ def test_a_signal_during_the_build_is_delivered_after_it_as_an_interrupt():
     import os
     import signal
 
-    from swarm_mj.model import compiled_model
+    from swarm_mj.world.model import compiled_model
 
     sc = parse_scenario("robots: {count: 3}\ninitial: {size: [6.0, 6.0]}\n", "s.yaml")
     calls = []
@@ -240,8 +240,8 @@ def test_a_signal_during_the_build_is_delivered_after_it_as_an_interrupt():
         calls.append("built")
         return real(*args, **kwargs)
 
-    import swarm_mj.model as model_module
-    from swarm_mj.cli import _sigterm  # the command line's handler: SIGTERM as KeyboardInterrupt
+    import swarm_mj.world.model as model_module
+    from swarm_mj.cli.commands import _sigterm  # the command line's handler: SIGTERM as KeyboardInterrupt
 
     original, handler = model_module.build_spec, signal.signal(signal.SIGTERM, _sigterm)
     model_module.build_spec = model_module._signals_held(build_and_signal)

@@ -9,11 +9,12 @@ import mujoco
 import numpy as np
 import pytest
 
-from swarm_mj import controller as ctl
-from swarm_mj import load_scenario, parse_scenario, regions, run_scenario
-from swarm_mj.model import build_spec, compiled_model, index_model
+from swarm_mj import load_scenario, parse_scenario, run_scenario
+from swarm_mj.geometry import regions
+from swarm_mj.law import paper as ctl
+from swarm_mj.world.model import build_spec, compiled_model, index_model
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 
 PILLARS = """
 robots: {count: 3, radius: 0.25, mass: 1.0, force_limit: 12.0}
@@ -78,7 +79,7 @@ def test_pillars_are_static_cylinders_of_their_radius_that_robots_touch_at_R_plu
 
 
 def test_the_compiled_model_and_its_cache_key_change_with_the_pillars(tmp_path, monkeypatch):
-    from swarm_mj import model as model_module
+    from swarm_mj.world import model as model_module
 
     monkeypatch.setenv("SWARM_MJ_CACHE", str(tmp_path))
     monkeypatch.setattr(model_module, "LARGE_SWARM", 1)  # cache even these three robots
@@ -212,8 +213,8 @@ def test_a_robot_driven_at_a_pillar_is_pushed_around_it_without_contact():
 
 
 def test_pillar_clearance_is_the_gap_between_body_and_surface():
-    from swarm_mj.metrics import MetricSampler
-    from swarm_mj.plant import Plant
+    from swarm_mj.metrics.sampler import MetricSampler
+    from swarm_mj.plant.forces import Plant
 
     sc = parse_scenario(PILLARS, "p.yaml")
     sampler = MetricSampler(sc, sc.controller, Plant("none", {}, "none", {}, np.ones(3)),
@@ -236,8 +237,8 @@ def test_pillars_are_in_the_recording_and_the_figure(tmp_path):
     import pyarrow as pa
     from rerun.chunk import RrdReader
 
-    from swarm_mj.figure import draw_figure
-    from swarm_mj.record import PILLARS, write_rrd
+    from swarm_mj.outputs.figure import draw_figure
+    from swarm_mj.outputs.record import PILLARS, write_rrd
 
     sc = parse_scenario(HEAD_ON.replace("duration: 16.0", "duration: 0.5"), "head_on.yaml")
     result = run_scenario(sc, dynamics="ideal")
@@ -252,7 +253,7 @@ def test_pillars_are_in_the_recording_and_the_figure(tmp_path):
     # the figure draws the pillar (put in view here): more pixels of the walls' colour than without
     import matplotlib.image as mpimg
 
-    from swarm_mj.figure import WALL_RGBA
+    from swarm_mj.outputs.figure import WALL_RGBA
 
     def wall_pixels(text: str, name: str) -> int:
         run = run_scenario(parse_scenario(text, f"{name}.yaml"), dynamics="ideal", duration=0.1)
@@ -266,7 +267,7 @@ def test_pillars_are_in_the_recording_and_the_figure(tmp_path):
 
 
 def test_the_video_frame_draws_the_pillars():
-    from swarm_mj.video import WALL_RGBA, draw_frame
+    from swarm_mj.outputs.video import WALL_RGBA, draw_frame
 
     def wall_pixels(text: str) -> int:
         run = run_scenario(parse_scenario(text, "v.yaml"), dynamics="ideal", duration=0.1)

@@ -1,0 +1,3 @@
+"""What a run measures: the per-sample metrics, the coverage figures, and their numba kernels.
+Imports neither mujoco nor rerun.
+"""
