@@ -90,7 +90,7 @@ class ControllerParams:
             ``c_i`` growing like d_i^3, the jump at d_i is large, and robots crossing it kept the
             adaptive-range swarm moving (README: "Loss of robots").
         apf_speed_gain: T_c of ``apf_mode="velocity"``: v_ic = T_c (-k_q grad Psi_i), s.
-        apf_speed_max: Bound on |v_ic|, m/s. 1.5 (1 before issue #12): the swarm spreads back
+        apf_speed_max: Bound on |v_ic|, m/s. 1.5 (earlier 1): the swarm spreads back
             into the circle faster after the ellipse, and robots coming in meet no closer than
             0.74 m instead of 0.30 m (narrow_space, seeds 20-29; README "One law").
         shape_accel_max: Bound on |k_g grad G_i| in ``"force"`` mode, m/s^2; ``inf`` applies
@@ -135,7 +135,7 @@ class ControllerParams:
     objective_scale: regions.ObjectiveScale = "paper"
     min_distance: float = 0.05
     rbf_neighbor_levels: tuple[float, ...] = (-6.0, 0.0, 6.0)
-    # 3 x 3 x 3 x 3 = 81 centres (issue #13's study, README "Fewer RBF centres"): the outcomes of
+    # 3 x 3 x 3 x 3 = 81 centres (the study in README "Fewer RBF centres"): the outcomes of
     # the earlier (-9, -6, ..., 9) (441 centres, still one --set away) on seeds 0-49, the control
     # step 1.7-2.2x faster, the settled feedback gain a quarter
     rbf_tracking_levels: tuple[float, ...] = (-6.0, 0.0, 6.0)
