@@ -12,8 +12,10 @@ where two presets differ; ``swarm-mj presets`` prints that table.
   beta 0.8, k_q 2, gamma 1, k_F 0.5): a fixed detection range, the shape term and the APF as
   forces in u_i (eq. 7, 12, 20), the shape gradient unbounded, no boundary images, no yielding, no
   taper. What the paper leaves open keeps swarm_mj's choice (detection range, APF constant, the RBF
-  centres and width, the objective scaling). It diverges on the paper's f_i within about a second
-  (the README's "Decisions" says why); it is there to be compared against, not to pass.
+  centres and width, the objective scaling). It diverges on the paper's f_i: in narrow_space
+  (``swarm-mj run narrow_space --set controller.preset=paper_literal --dynamics ideal --seed S``,
+  S = 100, 101, 102) a robot passes the 100 m/s speed limit at t = 0.11-0.17 s (the README's
+  "Decisions" says why); it is there to be compared against, not to pass.
 """
 
 from __future__ import annotations

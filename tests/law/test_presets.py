@@ -17,7 +17,7 @@ from swarm_mj.law.presets import PAPER_LITERAL, SHIPPED, differences, format_dif
 
 def test_shipped_is_the_default_law():
     assert SHIPPED == ControllerParams()
-    assert load_scenario("smoke").controller.network  # (smoke keeps its own gains; see below)
+    assert load_scenario("smoke").controller == SHIPPED  # a scenario without a controller section
 
 
 def test_paper_literal_is_the_paper_as_written():
