@@ -1,11 +1,12 @@
-"""The control step of :mod:`swarm_mj.law.paper`, compiled with numba: the same law, the same numbers.
+"""The numba kernels of the compiled control step: the law of :mod:`swarm_mj.law.paper`, the same numbers.
 
 Pure numpy and numba; imports neither mujoco nor rerun. :mod:`swarm_mj.law.paper` is the readable
-reference (vectorised numpy, one function per equation); this module is the fast path, written as
-scalar loops over robots and over each robot's neighbours, and ``tests/law/test_paper_compiled.py`` holds it
-equal to the reference on inputs captured from real runs and on every mode of
-:class:`~swarm_mj.law.paper.ControllerParams`. :func:`step` has the reference's signature and
-return types.
+reference (vectorised numpy, one function per equation); these kernels are the fast path, written as
+scalar loops over robots and over each robot's neighbours, with the flat parameter layout
+(:func:`pack_params`) they read. :mod:`swarm_mj.law.paper_compiled` is their Python side (the
+workspace and ``step`` with the reference's signature), and ``tests/law/test_paper_compiled.py``
+holds the two equal on inputs captured from real runs and on every mode of
+:class:`~swarm_mj.law.params.ControllerParams`.
 
 Per control step, for the robots that are active (eq. numbers of Lan et al. 2018):
 
@@ -25,13 +26,13 @@ Per control step, for the robots that are active (eq. numbers of Lan et al. 2018
 
 Neighbours are found through a uniform cell grid (a counting sort of the robots into cells at
 least one search radius wide), so a step is O(N k) for k neighbours per robot. The whole step is
-one compiled call (:func:`step_kernel`); :func:`warm_up` loads it before a run's step loop.
+one compiled call (:func:`step_kernel`); ``paper_compiled.warm_up`` loads it before a run's step
+loop.
 
-Every mode combination of ``ControllerParams`` is compiled; :func:`step` falls back to
-:func:`swarm_mj.law.paper.step` only for weights that are not float64 (nothing in the package
-makes such weights). The results agree with the reference to rounding (summation order: the
-reference sums with ``np.add.at`` and BLAS, this module robot by robot); both make the same discrete
-decisions (who senses whom, who is inside) from the same arithmetic.
+Every mode combination of ``ControllerParams`` is compiled. The results agree with the reference
+to rounding (summation order: the reference sums with ``np.add.at`` and BLAS, this module robot by
+robot); both make the same discrete decisions (who senses whom, who is inside) from the same
+arithmetic.
 """
 
 from __future__ import annotations

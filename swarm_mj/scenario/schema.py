@@ -1,9 +1,10 @@
-"""Scenario files: frozen dataclasses loaded strictly from YAML.
+"""The scenario schema: frozen dataclasses, every field with its unit, and the bound of every number.
 
-Pure python + numpy; imports neither mujoco nor rerun. Every field documents its unit. Unknown keys,
+Pure python + numpy; imports neither mujoco nor rerun. :mod:`swarm_mj.scenario.load` reads a YAML
+file into this tree through the strict converter (:mod:`swarm_mj.scenario.convert`): unknown keys,
 wrong types and out-of-range values raise :class:`ScenarioError`, whose one-line message names the
 file, the dotted key (with its line where the YAML parser knows it), the value and what is allowed.
-The ``scenarios/`` folder is the registry: a scenario's name is its file stem.
+The shipped files are in :mod:`swarm_mj.scenario.registry`.
 """
 
 from __future__ import annotations
