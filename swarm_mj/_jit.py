@@ -30,6 +30,11 @@ class JitOptions(TypedDict, total=False):
     fastmath: bool | set[str]
 
 
+KERNEL: JitOptions = {"cache": True, "nogil": True}
+"""Every kernel's options: cached on disk (with :mod:`swarm_mj._jit_cache`'s stamp) and free of the GIL
+(the deferred weight update runs on a second thread beside the physics steps)."""
+
+
 def kernel(**options: Unpack[JitOptions]) -> Callable[[F], Dispatcher[F]]:
     """``numba.njit(**options)``, typed: the decorated kernel keeps its signature for mypy."""
 

@@ -17,11 +17,9 @@ import functools
 import numpy as np
 
 from swarm_mj import _jit_cache  # noqa: F401  (before any @njit: the kernels' cache stamp)
-from swarm_mj._jit import JitOptions, kernel
+from swarm_mj._jit import KERNEL, kernel
 from swarm_mj.geometry import regions
 from swarm_mj.types import FloatArray, IntArray
-
-_JIT: JitOptions = {"cache": True, "nogil": True}
 
 # Columns of a group's shape row (see shape_row).
 SA, SB, SA_IN, SB_IN, SCOS, SSIN, SROT, S_OUT, S_IN, SHOLE, SSIZE, U_OUT, U_IN = range(13)
@@ -33,7 +31,7 @@ INSIDE_MARGIN = 1e-9  # normalised level margin of the whole-disc shortcut in th
 # --- regions (swarm_mj.geometry.regions, one robot at a time) ------------------------------------
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def region_frame(sh: FloatArray, g: int, x: float, y: float) -> tuple[float, float]:
     """World offset p - p_r -> offset in the region's axes (regions._region_frame)."""
     if sh[g, SROT] != 0.0:
@@ -41,14 +39,14 @@ def region_frame(sh: FloatArray, g: int, x: float, y: float) -> tuple[float, flo
     return x, y
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def to_world(sh: FloatArray, g: int, x: float, y: float) -> tuple[float, float]:
     if sh[g, SROT] != 0.0:
         return sh[g, SCOS] * x - sh[g, SSIN] * y, sh[g, SSIN] * x + sh[g, SCOS] * y
     return x, y
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def region_gradient(sh: FloatArray, g: int, x: float, y: float, s_out: float,
                      s_in: float) -> tuple[float, float, float, float, float, float]:
     """Objectives g_m (eq. 3, 8) and their world gradients at rel = (x, y), scaled by s_out, s_in.
@@ -69,7 +67,7 @@ def region_gradient(sh: FloatArray, g: int, x: float, y: float, s_out: float,
     return g0, gx0, gy0, g1, gx1, gy1
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def region_levels(sh: FloatArray, g: int, x: float, y: float) -> tuple[float, float]:
     """Normalised levels rho_out, rho_in (regions.normalized_level); rho_in = inf without a hole."""
     qx, qy = region_frame(sh, g, x, y)
@@ -80,7 +78,7 @@ def region_levels(sh: FloatArray, g: int, x: float, y: float) -> tuple[float, fl
     return rho_out, rho_in
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def level_within(u: float, w: float, limit: float, below: bool) -> bool:
     """hypot(u, w) <= limit (``below``) or >= limit, decided as regions.inside decides it.
 
@@ -97,7 +95,7 @@ def level_within(u: float, w: float, limit: float, below: bool) -> bool:
     return rho <= limit if below else rho >= limit  # type: ignore[no-any-return]  # numpy: Any
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def inside_region(sh: FloatArray, g: int, x: float, y: float, tol: float) -> bool:
     """regions.inside: in the region grown by ``tol`` (a fraction of its size)."""
     qx, qy = region_frame(sh, g, x, y)
@@ -109,7 +107,7 @@ def inside_region(sh: FloatArray, g: int, x: float, y: float, tol: float) -> boo
 # --- the cell grid -------------------------------------------------------------------------------
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def grid_build(pts: FloatArray, n: int, radius: float, cell_start: IntArray, cursor: IntArray,
                 order: IntArray, geom: FloatArray) -> None:
     """Counting-sort the first n points into square cells at least ``radius`` wide.
@@ -149,14 +147,14 @@ def grid_build(pts: FloatArray, n: int, radius: float, cell_start: IntArray, cur
     geom[0], geom[1], geom[2], geom[3], geom[4] = x0, y0, cell, nx, ny
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def cell_key(x: float, y: float, x0: float, y0: float, cell: float, nx: int, ny: int) -> int:
     cx = min(max(int((x - x0) / cell), 0), nx - 1)  # clamped: NaN or roundoff stays on the grid
     cy = min(max(int((y - y0) / cell), 0), ny - 1)
     return cx * ny + cy
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def cell_span(x: float, y: float, geom: FloatArray) -> tuple[int, int, int, int]:
     """The cells (cx_lo..cx_hi, cy_lo..cy_hi) around a query point; empty when it is far off the grid."""
     x0, y0, cell, nx, ny = geom[0], geom[1], geom[2], int(geom[3]), int(geom[4])
@@ -171,7 +169,7 @@ def cell_span(x: float, y: float, geom: FloatArray) -> tuple[int, int, int, int]
 # --- the sensing disc in a region (the adaptive range rule, the density metric) ------------------
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def disc_shortcut(sh: FloatArray, g: int, x: float, y: float, refs: FloatArray, h: float, tol: float,
                    k_pts: int) -> int:
     """0 or ``k_pts`` for a disc wholly outside or wholly inside the grown region, else -1.
@@ -206,7 +204,7 @@ def disc_shortcut(sh: FloatArray, g: int, x: float, y: float, refs: FloatArray, 
     return -1
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def disc_point(cx: float, cy: float, hdisc: FloatArray, k: int, rot: bool, cs: float, sn: float,
                 ia: float, ib: float) -> tuple[float, float, float]:
     """Disc point k about the region-relative centre (cx, cy), in the region's axes, and its squared
@@ -218,7 +216,7 @@ def disc_point(cx: float, cy: float, hdisc: FloatArray, k: int, rot: bool, cs: f
     return px, py, u * u + w * w
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def disc_points(sh: FloatArray, g: int, x: float, y: float, refs: FloatArray, hdisc: FloatArray,
                  tol: float) -> int:
     """How many of the sensing disc's points p + h disc_k - p_r (``hdisc`` (2, K)) lie in the grown

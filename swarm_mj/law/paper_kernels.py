@@ -42,7 +42,7 @@ import functools
 import numpy as np
 
 from swarm_mj import _jit_cache  # noqa: F401  (before any @njit: the kernels' cache stamp)
-from swarm_mj._jit import JitOptions, kernel
+from swarm_mj._jit import KERNEL, JitOptions, kernel
 from swarm_mj.geometry import regions
 from swarm_mj.geometry.kernels import (
     IA,
@@ -67,8 +67,6 @@ from swarm_mj.geometry.kernels import (
 from swarm_mj.law.params import ControllerParams
 from swarm_mj.types import FloatArray, IntArray
 
-_JIT: JitOptions = {"cache": True, "nogil": True}
-
 # Indices of the packed float parameters (see _packed_params).
 K_G, K_V, BETA, K_Q, GAMMA, K_F, APF_C, DET_RANGE, RANGE_FACTOR, HORIZON, RANGE_MIN = range(11)
 RANGE_TAU, IMAGE_FACTOR, APF_ACCEL_MAX, OBSTACLE_RANGE, SHAPE_SPEED_MAX, APF_TAPER = range(11, 17)
@@ -82,7 +80,7 @@ ADAPTIVE, SCALES_WITH_RANGE, IMAGES, YIELDS, SHAPE_VELOCITY, APF_VELOCITY, NETWO
 # --- regions (swarm_mj.geometry.regions, one robot at a time) ----------------------------------------------
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def _bounded(x: float, y: float, bound: float) -> tuple[float, float]:
     """controller.bounded for one row: scale (x, y) down to norm <= bound."""
     if not np.isfinite(bound):
@@ -94,7 +92,7 @@ def _bounded(x: float, y: float, bound: float) -> tuple[float, float]:
     return x * f, y * f
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def _taper(fp: FloatArray, r: float, d: float) -> float:
     """controller.range_taper: smoothstep((d - r) / (apf_taper d)), 1 with apf_taper = 0."""
     if fp[APF_TAPER] <= 0.0:
@@ -110,7 +108,7 @@ def _taper(fp: FloatArray, r: float, d: float) -> float:
 # --- pass 1: shape term, APF, velocity offsets -------------------------------------------------------
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def _image_beyond_reach(fp: FloatArray, sh: FloatArray, g: int, x: float, y: float, d_i: float) -> bool:
     """Whether a robot at rel = (x, y) in a region without a hole surely senses no mirror image:
     it is outside (gap <= 0), or its image lies beyond d_i (boundary_image_factor gap > d_i).
@@ -133,7 +131,7 @@ def _image_beyond_reach(fp: FloatArray, sh: FloatArray, g: int, x: float, y: flo
     return reach > d_i + 1e-9 * (d_i + fp[IMAGE_FACTOR] * span)  # type: ignore[no-any-return]  # numpy: Any
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def _image_push(fp: FloatArray, sh: FloatArray, g: int, x: float, y: float, d_i: float,
                 c_i: float) -> tuple[float, float]:
     """controller.boundary_image_push for one robot at rel = (x, y): its mirror images' APF push."""
@@ -162,7 +160,7 @@ def _image_push(fp: FloatArray, sh: FloatArray, g: int, x: float, y: float, d_i:
     return px, py
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def _pass1(fp: FloatArray, ip: IntArray, pa: FloatArray, na: int, grp: IntArray, shapes: FloatArray,
            refs: FloatArray, ra: FloatArray, obst: FloatArray, geom: FloatArray, cs: IntArray,
            order: IntArray, geom_o: FloatArray, cs_o: IntArray, order_o: IntArray, shape: FloatArray,
@@ -303,7 +301,7 @@ def _pass1(fp: FloatArray, ip: IntArray, pa: FloatArray, na: int, grp: IntArray,
 # --- pass 2: errors, law, network and adaptive law ------------------------------------------------------
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def _axis_basis(mu: float, levels: FloatArray, w2: float, out: FloatArray, row: int) -> None:
     """out[row, k] = exp(-(mu - level_k)^2 / eta^2) for each level of one axis of the centre grid
     (eq. 19)."""
@@ -313,7 +311,7 @@ def _axis_basis(mu: float, levels: FloatArray, w2: float, out: FloatArray, row: 
 
 
 # reductions only: their order is free, to rounding
-_SUMS: JitOptions = {**_JIT, "fastmath": {"reassoc", "nsz"}}
+_SUMS: JitOptions = {**KERNEL, "fastmath": {"reassoc", "nsz"}}
 # The network's helpers take the weights (N, 2, n) and a robot's index, not the robot's (2, n)
 # slice: in numba each slice made in a loop costs an incref and a decref (atomic), about 20 ns.
 
@@ -344,7 +342,7 @@ def _norm_sq(w: FloatArray, i: int, n: int) -> float:
     return total
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def _basis(f: FloatArray, phi: FloatArray, nb: int, nt: int) -> int:
     """phi(mu) of eq. (19) from the per-axis factors, in the order of controller.rbf_centres."""
     k = 0
@@ -382,7 +380,7 @@ def _update(w: FloatArray, i: int, phi: FloatArray, k: int, drive0: float, drive
     return total
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def _network(w: FloatArray, i: int, f: FloatArray, phi: FloatArray, nb: int, nt: int, drive0: float,
              drive1: float, decay: float) -> tuple[float, float, float]:
     """f_hat = Phi_i^T phi (eq. 20), then Phi_i <- decay Phi_i + phi (x) drive (eq. 21), for robot i.
@@ -397,7 +395,7 @@ def _network(w: FloatArray, i: int, f: FloatArray, phi: FloatArray, nb: int, nt:
     return fx, fy, _update(w, i, phi, k, drive0, drive1, decay)
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def deferred_update(weights: FloatArray, idx: IntArray, na: int, saved: FloatArray, lev_nb: FloatArray,
                      lev_tr: FloatArray, w2: float, decay: float, factors: FloatArray,
                      phi: FloatArray) -> None:
@@ -413,7 +411,7 @@ def deferred_update(weights: FloatArray, idx: IntArray, na: int, saved: FloatArr
         _update(weights, idx[a], phi, k, saved[a, 4], saved[a, 5], decay)
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def _pass2(fp: FloatArray, ip: IntArray, va: FloatArray, idx: IntArray, na: int,
            grp: IntArray, vrefs: FloatArray, sensed_start: IntArray, sensed: IntArray,
            shape: FloatArray, apf: FloatArray, vic: FloatArray, wv: FloatArray,
@@ -492,7 +490,7 @@ def _pass2(fp: FloatArray, ip: IntArray, va: FloatArray, idx: IntArray, na: int,
 # --- the adaptive range rule ---------------------------------------------------------------------------
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def _adaptive_ranges(fp: FloatArray, pa: FloatArray, na: int, grp: IntArray, shapes: FloatArray,
                      refs: FloatArray, ra: FloatArray, hdisc: FloatArray, tol: float, dt: float,
                      geom: FloatArray, cs: IntArray, cursor: IntArray, order: IntArray,
@@ -551,7 +549,7 @@ def _adaptive_ranges(fp: FloatArray, pa: FloatArray, na: int, grp: IntArray, sha
 # --- the whole step -----------------------------------------------------------------------------------------
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def _first_half(fp: FloatArray, ip: IntArray, pos: FloatArray, vel: FloatArray, idx: IntArray,
                 grp: IntArray, shapes: FloatArray, refs: FloatArray, ranges_all: FloatArray,
                 obst: FloatArray, wf: FloatArray, wi: IntArray, geoms: FloatArray, cs: IntArray,
@@ -580,7 +578,7 @@ def _first_half(fp: FloatArray, ip: IntArray, pos: FloatArray, vel: FloatArray, 
                   wi[1], wf[2], wf[3], wf[4], wf[6, :, 1], idx, sensed_start, sensed, pairs)
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def _second_half(fp: FloatArray, ip: IntArray, idx: IntArray, grp: IntArray, shapes: FloatArray,
                  refs: FloatArray, vrefs: FloatArray, hdisc: FloatArray, tol: float, lev_nb: FloatArray,
                  lev_tr: FloatArray, weights: FloatArray, dt: float,
@@ -604,7 +602,7 @@ def _second_half(fp: FloatArray, ip: IntArray, idx: IntArray, grp: IntArray, sha
                          wi[0], sorted_xy, in_region, idx, new_ranges)
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def step_kernel(fp: FloatArray, ip: IntArray, pos: FloatArray, vel: FloatArray, idx: IntArray,
                  grp: IntArray, shapes: FloatArray, refs: FloatArray, vrefs: FloatArray,
                  ranges_all: FloatArray, obst: FloatArray, hdisc: FloatArray, tol: float,

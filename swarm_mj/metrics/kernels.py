@@ -26,7 +26,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from swarm_mj import _jit_cache  # noqa: F401  (before any @njit: the kernels' cache stamp)
-from swarm_mj._jit import JitOptions, kernel
+from swarm_mj._jit import KERNEL, kernel
 from swarm_mj.geometry import regions
 from swarm_mj.geometry.kernels import (
     SA,
@@ -47,8 +47,6 @@ from swarm_mj.geometry.kernels import (
 from swarm_mj.plant.kernels import unknown_dynamics
 from swarm_mj.types import FloatArray, IntArray
 
-_JIT: JitOptions = {"cache": True, "nogil": True}
-
 # Slots of the scalar parameters (see MetricKernel) and of the result row.
 MASS, FORCE_LIMIT, RADIUS, METRIC_RANGE, TOLERANCE = range(5)
 HAVE_OUT, HAVE_RANGES, HAVE_NORMS, F_MODEL = range(4)
@@ -57,7 +55,7 @@ RESULT_NAMES = ("inside_fraction", "max_violation", "min_distance", "control_eff
                 "estimation_error_isolated", "saturated_fraction", "live_robots", "density", "mean_range")
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def _violation(sh: FloatArray, g: int, x: float, y: float) -> float:
     """regions.violation of one robot of group g (row g of the shape table ``sh``) at
     rel = (x, y), m: the level outside times the local radius."""
@@ -81,7 +79,7 @@ def _violation(sh: FloatArray, g: int, x: float, y: float) -> float:
     return out  # type: ignore[no-any-return]  # numpy: Any
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def _closest_pair(pa: FloatArray, na: int, cutoff: float, cs: IntArray, cursor: IntArray, order: IntArray,
                   geom: FloatArray) -> float:
     """Smallest squared distance between two of the first ``na`` points, m^2, or inf when no pair
@@ -105,7 +103,7 @@ def _closest_pair(pa: FloatArray, na: int, cutoff: float, cs: IntArray, cursor: 
     return best
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def any_across(group: IntArray, pi: IntArray, pj: IntArray) -> bool:
     """Whether a pair joins robots of two groups (``np.any(group[pi] != group[pj])``)."""
     for k in range(len(pi)):
@@ -114,7 +112,7 @@ def any_across(group: IntArray, pi: IntArray, pj: IntArray) -> bool:
     return False
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def per_sample(p: FloatArray, v: FloatArray, active: NDArray[np.bool_], group: IntArray, shapes: FloatArray,
                refs: FloatArray, v_refs: FloatArray, label: IntArray, areas: FloatArray, force: FloatArray,
                e_s: FloatArray, f_hat: FloatArray, degree: FloatArray, ranges: FloatArray,
@@ -234,7 +232,7 @@ def per_sample(p: FloatArray, v: FloatArray, active: NDArray[np.bool_], group: I
 # --- coverage (swarm_mj.metrics.coverage): nearest sites of many grid points ----------------------------
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def _cell_nearest(x: float, y: float, sites: FloatArray, cs: IntArray, order: IntArray, cc: int,
                   best: float, who: int) -> tuple[float, int]:
     """The smaller of ``best`` and the squared distance from (x, y) to the sites of cell cc, with
@@ -250,7 +248,7 @@ def _cell_nearest(x: float, y: float, sites: FloatArray, cs: IntArray, order: In
     return best, who
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def _nearest_within(points: FloatArray, sites: FloatArray, cell: float, cap: FloatArray, cs: IntArray,
                     cursor: IntArray, order: IntArray, geom: FloatArray,
                     out: FloatArray, owner: IntArray) -> None:  # pragma: no cover - compiled
@@ -329,7 +327,7 @@ def nearest_site(points: FloatArray, sites: FloatArray, cell: float) -> IntArray
     return _nearest(points, sites, cell, None)[1]
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def _kth_nearest(p: FloatArray, k: int, cell: float, cs: IntArray, cursor: IntArray, order: IntArray,
                  geom: FloatArray, top: FloatArray, out: FloatArray) -> None:  # pragma: no cover
     """out[i] = distance from p[i] to its k-th nearest other point, m, exactly (rings of cells
@@ -391,7 +389,7 @@ def kth_nearest(p: FloatArray, k: int) -> FloatArray:
     return out
 
 
-@kernel(**_JIT)
+@kernel(**KERNEL)
 def _disc_shares(rel: FloatArray, r_k: FloatArray, sh: FloatArray, disc: FloatArray, hdisc: FloatArray,
                  out: FloatArray) -> None:  # pragma: no cover - compiled
     """out[i] = share of the disc points rel[i] + r_k[i] disc_k that lie in the region (tolerance
