@@ -119,7 +119,7 @@ class Sensed:
         """Each robot's own reference velocity, (N, 2), m/s."""
         return self.ref_velocities[self.group]
 
-    def regions(self) -> list[tuple[IntArray, regions.Shape, FloatArray, FloatArray]]:
+    def regions(self) -> list[tuple[IntArray, regions.Region, FloatArray, FloatArray]]:
         """Per group with live members: their indices (M,), the shape, p_r (2,) and v_r (2,)."""
         live = np.flatnonzero(self.active)
         return [(live[self.group[live] == g], self.shapes[g], self.ref_positions[g],

@@ -22,11 +22,9 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Any, Literal
+from typing import Any
 
 from swarm_mj.law.params import ControllerParams
-
-PresetName = Literal["shipped", "paper_literal"]
 
 SHIPPED = ControllerParams()
 
