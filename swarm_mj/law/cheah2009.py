@@ -96,7 +96,7 @@ class Cheah2009Params:
     offset_speed_max: float = 2.0
 
 
-def region_error(params: Cheah2009Params, shape: regions.Shape, rel: FloatArray) -> FloatArray:
+def region_error(params: Cheah2009Params, shape: regions.Region, rel: FloatArray) -> FloatArray:
     """Delta xi_i of eq. (7): sum_l k_l max(0, f_l) grad f_l, (N, 2), m (0 inside the region)."""
     return params.k_region * regions.potential_gradient(shape, rel, "unit_gradient")
 
