@@ -195,3 +195,13 @@ def test_the_private_name_check_catches_one(tmp_path: Path):
 def test_no_module_is_over_800_lines(mod: str):
     lines = len(MODULES[mod].read_text().splitlines())
     assert lines <= MAX_LINES, f"{mod}: {lines} lines"
+
+
+def test_the_face_exports_exactly_its_lazy_names_and_each_resolves():
+    import swarm_mj
+
+    assert set(swarm_mj.__all__) == {"__version__", *swarm_mj._HOMES}
+    for name in swarm_mj.__all__:
+        assert getattr(swarm_mj, name) is not None
+    with pytest.raises(AttributeError, match="no attribute 'load_scenarios'"):
+        swarm_mj.load_scenarios  # noqa: B018

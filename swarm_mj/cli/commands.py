@@ -1,4 +1,6 @@
-"""Command line: ``swarm-mj run|model|validate|list``. A thin layer over the library.
+"""Command line: ``swarm-mj run|compare|sweep|bench|model|validate|list|presets|...``.
+
+A thin layer over the library.
 
 Exit codes: 0 success, 1 an expectation failed or the run diverged / was interrupted, 2 bad input.
 """
@@ -590,11 +592,19 @@ def cmd_list(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def cmd_presets(args: argparse.Namespace) -> int:
+    from swarm_mj.law.presets import PRESETS, format_differences
+
+    print("presets: " + ", ".join(PRESETS) + " (shipped is the default)")
+    print(format_differences("shipped", "paper_literal"))
+    return EXIT_OK
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     handlers = {"run": cmd_run, "model": cmd_model, "validate": cmd_validate, "list": cmd_list,
-                "figure": cmd_figure, "rerun-from": cmd_rerun_from, "compare": cmd_compare,
-                "bench": cmd_bench, "sweep": cmd_sweep}
+                "presets": cmd_presets, "figure": cmd_figure, "rerun-from": cmd_rerun_from,
+                "compare": cmd_compare, "bench": cmd_bench, "sweep": cmd_sweep}
     try:
         return handlers[args.command](args)
     except InputError as err:

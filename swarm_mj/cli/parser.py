@@ -98,6 +98,12 @@ def build_parser() -> argparse.ArgumentParser:
 
     sub.add_parser("list", help="list the shipped scenarios", description="List shipped scenarios.")
 
+    sub.add_parser("presets", help="the law's named presets and where they differ",
+                   description="Print the paper law's presets (shipped, the default; paper_literal, "
+                   "eq. 5-21 as written with the paper's gains) and every parameter where they differ. "
+                   "Pick one with --set controller.preset=NAME or 'controller: {preset: NAME}' in a "
+                   "scenario.")
+
     cmp = sub.add_parser("compare", help="contact-aware against idealised dynamics, seed by seed",
                          description="Run each seed in both dynamics from the same initial state, "
                          "controller and disturbance; print a table (mean ± spread over seeds and the "

@@ -3,7 +3,7 @@
 A scenario picks one with ``controller: {preset: NAME}`` (the other keys of ``controller`` then
 override the preset's values), the command line with ``--set controller.preset=NAME``; Python code
 with ``PRESETS[NAME]`` or ``dataclasses.replace(PRESETS[NAME], ...)``. :func:`differences` lists
-where two presets differ; ``swarm-mj presets`` prints that table.
+where two presets differ; ``swarm-mj presets`` prints that table for the two.
 
 - ``shipped`` (the default, :class:`~swarm_mj.law.params.ControllerParams` as constructed): the one
   law that fills the three paper experiments' shapes. Its departures from the paper are decisions

@@ -100,3 +100,14 @@ def test_an_unknown_preset_is_one_line_naming_the_key_and_the_choices():
 def test_presets_are_public_and_named():
     assert set(PRESETS) == {"shipped", "paper_literal"}
     assert PRESETS["paper_literal"] is PAPER_LITERAL
+
+
+def test_the_presets_command_prints_every_difference(capsys):
+    from swarm_mj.cli import main
+
+    assert main(["presets"]) == 0
+    out = capsys.readouterr().out
+    assert "shipped, paper_literal" in out
+    for name, shipped, literal in differences(SHIPPED, PAPER_LITERAL):
+        row = next(line for line in out.splitlines() if line.startswith(name + " "))
+        assert repr(shipped) in row and repr(literal) in row
