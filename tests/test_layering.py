@@ -94,20 +94,25 @@ def test_every_module_has_a_layer():
         _layer(mod)
 
 
+def _upward(graph: dict[str, set[str]]) -> list[str]:
+    return sorted(f"{a} -> {b}" for a, targets in graph.items() for b in targets if _layer(b) > _layer(a))
+
+
 def test_imports_point_down_the_layers():
-    upward = [f"{a} -> {b}" for a, targets in _edges().items() for b in targets if _layer(b) > _layer(a)]
-    assert not upward, "imports that climb a layer:\n" + "\n".join(sorted(upward))
+    upward = _upward(_edges())
+    assert not upward, "imports that climb a layer:\n" + "\n".join(upward)
 
 
 def test_the_layer_check_catches_an_upward_import():
-    assert _layer("swarm_mj.law.paper") < _layer("swarm_mj.run.loop")
-    assert _layer("swarm_mj.world.model") < _layer("swarm_mj")  # the face is above all it exports
-    assert _target("swarm_mj", "__version__") == "swarm_mj"  # which the old model.py imported
+    # what the old model.py did (the face's __version__), and a law that would reach the step loop
+    old = {"swarm_mj.world.model": {_target("swarm_mj", "__version__")},
+           "swarm_mj.law.paper": {"swarm_mj.run.loop", "swarm_mj.geometry.regions"}}
+    assert _upward(old) == ["swarm_mj.law.paper -> swarm_mj.run.loop", "swarm_mj.world.model -> swarm_mj"]
 
 
-def test_no_import_circle():
-    graph = _edges()
-    colour: dict[str, int] = {}
+def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """Every import circle a depth-first walk of ``graph`` meets, each as its modules in order."""
+    colour: dict[str, int] = {}  # 1: on the walk's stack, 2: done
     stack: list[str] = []
     cycles: list[list[str]] = []
 
@@ -125,7 +130,18 @@ def test_no_import_circle():
     for m in sorted(graph):
         if colour.get(m, 0) == 0:
             visit(m)
+    return cycles
+
+
+def test_no_import_circle():
+    cycles = _cycles(_edges())
     assert not cycles, "import circles: " + "; ".join(" -> ".join(c) for c in cycles)
+
+
+def test_the_circle_check_catches_the_old_api_cheah2009_circle():
+    graph = {"swarm_mj.law.api": {"swarm_mj.law.cheah2009", "swarm_mj.law.paper"},
+             "swarm_mj.law.cheah2009": {"swarm_mj.law.api"}, "swarm_mj.law.paper": set()}
+    assert _cycles(graph) == [["swarm_mj.law.api", "swarm_mj.law.cheah2009", "swarm_mj.law.api"]]
 
 
 def test_the_pure_core_names_neither_mujoco_nor_rerun():
