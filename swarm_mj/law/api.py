@@ -68,11 +68,17 @@ class RobotInfo:
         mass: Nominal mass, kg.
         radius: Body radius, m.
         force_limit: Actuator force limit per axis, N.
+        plant_bound: The plant's declared growth, a bound on its unknown dynamics and disturbance
+            per axis, |f_a(v) + w_a(t)| <= sum_k c_k |v_x|^px_k |v_y|^py_k (per unit mass), as rows
+            (axis, c_k, px_k, py_k), K rows, m/s^2 (:mod:`swarm_mj.law.envelope`). A datasheet
+            value: how fast the unknown dynamics may grow, never what they are at a given time.
+            Empty when nothing is declared.
     """
 
     mass: float
     radius: float
     force_limit: float
+    plant_bound: tuple[tuple[float, float, float, float], ...] = ()
 
 
 @dataclass

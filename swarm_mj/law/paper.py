@@ -81,6 +81,7 @@ from numpy.typing import NDArray
 
 from swarm_mj.geometry import regions
 from swarm_mj.geometry.neighbors import neighbor_pairs
+from swarm_mj.law import envelope as env
 from swarm_mj.law.params import ControllerParams, rbf_centres
 from swarm_mj.types import BoolArray, FloatArray, IntArray
 
@@ -115,6 +116,9 @@ class Observation(NamedTuple):
         pillars: Static pillars the range sensors see, (K, 3): centre x, y and radius, m; the APF
             repels the nearest point of each pillar's surface within ``obstacle_range`` (see
             :func:`pillar_push`). None or (0, 3) for none.
+        envelope: The actuators' limit and the plant's declared growth
+            (:class:`swarm_mj.law.envelope.Envelope`), for ``ControllerParams.envelope``; None (or no
+            terms) leaves the law without it.
     """
 
     positions: FloatArray
@@ -126,6 +130,7 @@ class Observation(NamedTuple):
     group: IntArray | None = None
     obstacle: BoolArray | None = None
     pillars: FloatArray | None = None
+    envelope: env.Envelope | None = None
 
 
 class ControlOutput(NamedTuple):
@@ -496,6 +501,16 @@ def _targets(obs: Observation, idx: IntArray) -> _GroupTargets:
             for g in np.unique(group)]
 
 
+def _governed(params: ControllerParams, envelope: env.Envelope, v_r: FloatArray, v_ic: FloatArray,
+              shape: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """The velocity offsets v_ic and (in ``"velocity"`` shape mode) v_is scaled by the reference
+    governor's lambda (swarm_mj.law.envelope, mechanism 1); a force-mode shape term is left as it is."""
+    v_is = shape if params.shape_mode == "velocity" else np.zeros_like(shape)
+    limit = params.envelope_share * envelope.accel_max
+    lam = env.governor(envelope.terms, np.broadcast_to(v_r, shape.shape), v_is + v_ic, limit)[:, None]
+    return v_ic * lam, (shape * lam if params.shape_mode == "velocity" else shape)
+
+
 def _nearest(n: int, i: IntArray, dist: FloatArray) -> FloatArray:
     """Each of n robots' nearest sensed neighbour, m (inf for none), from directed pairs "i senses
     a robot ``dist`` away"."""
@@ -584,11 +599,15 @@ def step(
         push = pillar_push(params, p, np.asarray(obs.pillars, dtype=np.float64))
         apf = apf + (push if params.range_mode == "adaptive" else bounded(push, params.apf_accel_max))
 
+    enveloped = params.envelope and obs.envelope is not None and len(obs.envelope.terms) > 0
     if params.apf_mode == "velocity":
         # the APF becomes part of each robot's own formation velocity v_r + v_is + v_ic, and
         # eq. (13)-(14) measure velocities about it (module docstring)
         v_ic = apf_velocity_offset(params, apf, shape if params.shape_mode == "velocity" else None,
                                    nearest)
+        if enveloped:
+            assert obs.envelope is not None
+            v_ic, shape = _governed(params, obs.envelope, v_r, v_ic, shape)
         if params.shape_mode == "velocity":
             # robots share v_j - v_js - v_jc: a robot that moves as its own shape and APF offsets
             # ask has e_is = 0, and the neighbours inside no longer hold back one coming in
@@ -597,6 +616,9 @@ def step(
             e_v, e_vr, degree = errors(v - v_ic)
         apf = np.zeros_like(apf)
     else:
+        if enveloped and params.shape_mode == "velocity":
+            assert obs.envelope is not None
+            _, shape = _governed(params, obs.envelope, v_r, np.zeros_like(v), shape)
         e_v, e_vr, degree = errors(v)
 
     if obs.obstacle is not None and np.any(obs.obstacle):
@@ -617,6 +639,12 @@ def step(
     if params.shape_mode == "force":
         u += shape
     u += apf
+    if enveloped:
+        # feedback that dominates the plant's declared growth between v_i and v_c = v_i - e_ivr
+        # (swarm_mj.law.envelope, mechanism 2)
+        assert obs.envelope is not None
+        corner = np.maximum(np.abs(v), np.abs(v - e_vr))
+        u -= env.growth_gain(obs.envelope.terms, corner)[:, None] * e_vr
 
     everyone = len(idx) == n
     weights = state.weights if everyone else state.weights[idx]  # (N_a, n, 2)

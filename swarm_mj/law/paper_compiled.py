@@ -63,6 +63,7 @@ class _Workspace:
         # (the kernels only read these two; writeable, so that numba compiles one type for them)
         self.one_group = np.zeros(n, dtype=np.int64)  # every robot's group with one region
         self.no_bodies = np.zeros((0, 2))
+        self.no_terms = np.zeros((0, 4))  # no envelope: the declared growth of no plant
         # the deferred update's own buffers (it runs beside the next physics steps)
         self.saved = np.zeros((n, 6))  # e_iv, e_ivr, drive of each active robot
         self.norm_prev = np.zeros(n)  # ||Phi_i||^2 of the weights the deferred update will leave
@@ -189,10 +190,17 @@ def _step(params: ControllerParams, state: ctl.ControllerState, obs: ctl.Observa
     u, e_s, f_hat = np.zeros((3, n, 2))  # the (N, 2) outputs in one allocation, the (N,) in another
     degree, norm, out_ranges = np.zeros((3, n))
     new_ranges = ranges_all.copy()
+    envelope = obs.envelope
+    if envelope is not None and params.envelope:
+        env_terms = np.ascontiguousarray(envelope.terms, dtype=np.float64).reshape(-1, 4)
+        env_limit = params.envelope_share * float(envelope.accel_max)
+    else:
+        env_terms, env_limit = ws.no_terms, 0.0
     while True:
         n_pairs = kern.step_kernel(fp, ip, pos, vel, idx, grp, shapes, refs, vrefs, ranges_all, obst, hdisc,
                                ctl.DENSITY_TOLERANCE, lev_nb, lev_tr, new_weights, float(dt), defer, u, e_s,
-                               f_hat, degree, norm, out_ranges, new_ranges, *ws.scratch)
+                               f_hat, degree, norm, out_ranges, new_ranges, *ws.scratch, env_terms,
+                               env_limit)
         if n_pairs >= 0:
             break
         ws.grow_lists(2 * len(ws.sensed))  # nothing was written but pass 1's scratch: called again

@@ -7,7 +7,10 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+import numpy as np
+
 from swarm_mj.law import paper as ctl
+from swarm_mj.law.envelope import Envelope
 from swarm_mj.law.api import DEFAULT_SENSING_RANGE, RobotInfo, Sensed
 from swarm_mj.law.params import ControllerParams
 from swarm_mj.types import STEPS, FloatArray, StepName
@@ -46,6 +49,7 @@ class PaperController:
         self.step_fn = step_fn
         self.state: ctl.ControllerState | None = None
         self.mass = 1.0
+        self.envelope: Envelope | None = None
         self._out: ctl.ControlOutput | None = None
 
     def configure(self, params: ControllerParams) -> None:
@@ -62,6 +66,8 @@ class PaperController:
         # the compiled steps load their kernels now, outside the step loop and its timings
         getattr(self.step_fn, "warm_up", lambda params: None)(self.params)
         self.mass = robot.mass
+        terms = np.array(robot.plant_bound, dtype=np.float64).reshape(-1, 4)
+        self.envelope = Envelope(terms, robot.force_limit / robot.mass)
         self._out = None
 
     def step(self, sensed: Sensed, dt: float) -> FloatArray:
@@ -71,11 +77,12 @@ class PaperController:
         if len(sensed.shapes) == 1:
             obs = ctl.Observation(sensed.positions, sensed.velocities, sensed.ref_positions[0],
                                   sensed.ref_velocities[0], sensed.shapes[0], sensed.active,
-                                  obstacle=inert, pillars=sensed.pillars)
+                                  obstacle=inert, pillars=sensed.pillars, envelope=self.envelope)
         else:
             obs = ctl.Observation(sensed.positions, sensed.velocities, sensed.ref_positions,
                                   sensed.ref_velocities, sensed.shapes, sensed.active,
-                                  group=sensed.group, obstacle=inert, pillars=sensed.pillars)
+                                  group=sensed.group, obstacle=inert, pillars=sensed.pillars,
+                                  envelope=self.envelope)
         out, self.state = self.step_fn(self.params, self.state, obs, dt, in_place=True)
         self._out = out
         return self.mass * out.u

@@ -64,6 +64,7 @@ from swarm_mj.geometry.kernels import (
     region_gradient,
     region_levels,
 )
+from swarm_mj.law.envelope import GOVERNOR_ITERATIONS
 from swarm_mj.law.params import ControllerParams
 from swarm_mj.types import FloatArray, IntArray
 
@@ -71,9 +72,9 @@ from swarm_mj.types import FloatArray, IntArray
 K_G, K_V, BETA, K_Q, GAMMA, K_F, APF_C, DET_RANGE, RANGE_FACTOR, HORIZON, RANGE_MIN = range(11)
 RANGE_TAU, IMAGE_FACTOR, APF_ACCEL_MAX, OBSTACLE_RANGE, SHAPE_SPEED_MAX, APF_TAPER = range(11, 17)
 APF_SPEED_GAIN, APF_SPEED_MAX, SHAPE_ACCEL_MAX, MIN_DISTANCE, RBF_WIDTH_SQ, PI_H2 = range(17, 23)
-YIELD_CLEARANCE = 23
+YIELD_CLEARANCE, ENVELOPE_SHARE = 23, 24
 # Indices of the packed switches.
-ADAPTIVE, SCALES_WITH_RANGE, IMAGES, YIELDS, SHAPE_VELOCITY, APF_VELOCITY, NETWORK = range(7)
+ADAPTIVE, SCALES_WITH_RANGE, IMAGES, YIELDS, SHAPE_VELOCITY, APF_VELOCITY, NETWORK, ENVELOPE = range(8)
 
 
 
@@ -100,6 +101,53 @@ def _taper(fp: FloatArray, r: float, d: float) -> float:
     x = (d - r) / (fp[APF_TAPER] * d)
     x = min(max(x, 0.0), 1.0)
     return x * x * (3.0 - 2.0 * x)
+
+
+# --- the actuator envelope (swarm_mj.law.envelope, one robot at a time) ------------------------------
+
+
+@kernel(**KERNEL)
+def _envelope_bound(terms: FloatArray, vx: float, vy: float) -> float:
+    """max_a rho_a(v): envelope.bound for one robot, the larger axis, m/s^2."""
+    ax, ay = abs(vx), abs(vy)
+    rx = ry = 0.0
+    for k in range(len(terms)):
+        term = terms[k, 1] * ax ** int(terms[k, 2]) * ay ** int(terms[k, 3])
+        if terms[k, 0] == 0.0:
+            rx += term
+        else:
+            ry += term
+    return max(rx, ry)
+
+
+@kernel(**KERNEL)
+def _governor(terms: FloatArray, vrx: float, vry: float, ox: float, oy: float, limit: float) -> float:
+    """envelope.governor for one robot: lambda in [0, 1], the same bisection."""
+    if not _envelope_bound(terms, vrx + ox, vry + oy) > limit:
+        return 1.0
+    lo, hi = 0.0, 1.0
+    for _ in range(GOVERNOR_ITERATIONS):
+        mid = 0.5 * (lo + hi)
+        if _envelope_bound(terms, vrx + mid * ox, vry + mid * oy) <= limit:
+            lo = mid
+        else:
+            hi = mid
+    return lo
+
+
+@kernel(**KERNEL)
+def _growth_gain(terms: FloatArray, ax: float, ay: float) -> float:
+    """envelope.growth_gain for one robot at the box corner (ax, ay), 1/s."""
+    j00 = j01 = j10 = j11 = 0.0
+    for k in range(len(terms)):
+        c, px, py = terms[k, 1], int(terms[k, 2]), int(terms[k, 3])
+        dx = c * px * ax ** (px - 1) * ay**py if px > 0 else 0.0
+        dy = c * py * ax**px * ay ** (py - 1) if py > 0 else 0.0
+        if terms[k, 0] == 0.0:
+            j00, j01 = j00 + dx, j01 + dy
+        else:
+            j10, j11 = j10 + dx, j11 + dy
+    return np.sqrt(j00 * j00 + j01 * j01 + j10 * j10 + j11 * j11)  # type: ignore[no-any-return]  # numpy: Any
 
 
 # --- the cell grid ----------------------------------------------------------------------------------
@@ -418,7 +466,8 @@ def _pass2(fp: FloatArray, ip: IntArray, va: FloatArray, idx: IntArray, na: int,
            lev_nb: FloatArray, lev_tr: FloatArray, factors: FloatArray, phi: FloatArray,
            weights: FloatArray, dt: float, u_out: FloatArray,
            es_out: FloatArray, fh_out: FloatArray, deg_out: FloatArray, norm_out: FloatArray,
-           defer: bool, saved: FloatArray, norm_prev: FloatArray) -> None:
+           defer: bool, saved: FloatArray, norm_prev: FloatArray, env_terms: FloatArray,
+           env_limit: float) -> None:
     """e_iv, e_ivr, e_is (eq. 13-15), u (eq. 20) and the network with eq. (21), robot by robot.
 
     Over the robots that pass 1 found each robot senses (``sensed``), in its order.
@@ -428,9 +477,23 @@ def _pass2(fp: FloatArray, ip: IntArray, va: FloatArray, idx: IntArray, na: int,
     and the new weights' squared norm comes from the old one (``norm_prev``) without them:
     ||decay Phi + drive (x) phi||^2 =
     decay^2 ||Phi||^2 + 2 decay drive . (Phi^T phi) + |drive|^2 ||phi||^2.
+
+    With the envelope (``env_terms`` not empty), the velocity offsets are first scaled by the
+    reference governor (``env_limit`` = eta a_max, m/s^2) and u gets the growth feedback.
     """
     shape_velocity = ip[SHAPE_VELOCITY] != 0
     apf_velocity = ip[APF_VELOCITY] != 0
+    enveloped = ip[ENVELOPE] != 0 and len(env_terms) > 0
+    if enveloped and (shape_velocity or apf_velocity):
+        for a in range(na):  # the reference governor on v_is + v_ic (law.paper._governed)
+            g = grp[a]
+            ox, oy = vic[a, 0], vic[a, 1]
+            if shape_velocity:
+                ox, oy = ox + shape[a, 0], oy + shape[a, 1]
+            lam = _governor(env_terms, vrefs[g, 0], vrefs[g, 1], ox, oy, env_limit)
+            vic[a, 0], vic[a, 1] = vic[a, 0] * lam, vic[a, 1] * lam
+            if shape_velocity:
+                shape[a, 0], shape[a, 1] = shape[a, 0] * lam, shape[a, 1] * lam
     # the velocity each robot shares: v_j - v_jc (- v_js) with the APF as a velocity offset
     for a in range(na):
         wx, wy = va[a, 0], va[a, 1]
@@ -460,6 +523,10 @@ def _pass2(fp: FloatArray, ip: IntArray, va: FloatArray, idx: IntArray, na: int,
         if not shape_velocity:
             ux, uy = ux + shape[a, 0], uy + shape[a, 1]
         ux, uy = ux + apf[a, 0], uy + apf[a, 1]
+        if enveloped:  # feedback that dominates the declared growth between v_i and v_i - e_ivr
+            vx, vy = va[a, 0], va[a, 1]
+            gain = _growth_gain(env_terms, max(abs(vx), abs(vx - evrx)), max(abs(vy), abs(vy - evry)))
+            ux, uy = ux - gain * evrx, uy - gain * evry
         i = idx[a]
         if ip[NETWORK] != 0:
             _axis_basis(evx, lev_nb, w2, factors, 0)  # mu = (e_iv, e_ivr), eq. (18)
@@ -587,14 +654,15 @@ def _second_half(fp: FloatArray, ip: IntArray, idx: IntArray, grp: IntArray, sha
                  defer: bool, sensed_start: IntArray, sensed: IntArray,
                  saved: FloatArray, norm_prev: FloatArray, u: FloatArray, e_s: FloatArray,
                  f_hat: FloatArray, degree: FloatArray, norm: FloatArray,
-                 out_ranges: FloatArray, new_ranges: FloatArray) -> None:
+                 out_ranges: FloatArray, new_ranges: FloatArray, env_terms: FloatArray,
+                 env_limit: float) -> None:
     """Second half: pass 2 (errors, law, network and eq. 21) and the adaptive range rule, into the
     caller's arrays (u, e_s, f_hat, degree, norm, out_ranges zeroed; new_ranges the old ranges)."""
     na = len(idx)
     pa, ra = wf[0], wf[6, :, 0]
     _pass2(fp, ip, wf[1], idx, na, grp, vrefs, sensed_start, sensed, wf[2], wf[3], wf[4], wf[5],
            lev_nb, lev_tr, factors, phi, weights, dt, u, e_s, f_hat, degree, norm, defer, saved,
-           norm_prev)
+           norm_prev, env_terms, env_limit)
     for a in range(na):
         out_ranges[idx[a]] = ra[a]
     if ip[ADAPTIVE] != 0 and na:
@@ -612,10 +680,10 @@ def step_kernel(fp: FloatArray, ip: IntArray, pos: FloatArray, vel: FloatArray, 
                  wi: IntArray, geoms: FloatArray, cs: IntArray, cursor: IntArray, cs_o: IntArray,
                  cursor_o: IntArray, factors: FloatArray, phi: FloatArray, sorted_xy: FloatArray,
                  in_region: IntArray, sensed_start: IntArray, sensed: IntArray, pairs: IntArray,
-                 saved: FloatArray, norm_prev: FloatArray) -> int:
+                 saved: FloatArray, norm_prev: FloatArray, env_terms: FloatArray, env_limit: float) -> int:
     """A whole step in one call (each call from Python costs about 60 ns per array argument):
     :func:`_first_half`, then :func:`_second_half`; the workspace's arrays last, as
-    :attr:`_Workspace.scratch` holds them. Returns the number of pairs, or -1 when the
+    :attr:`_Workspace.scratch` holds them, then the envelope's terms and limit. Returns the number of pairs, or -1 when the
     neighbour lists are too short: nothing but pass 1's scratch has then been written (the weights
     not yet updated), and the caller grows the lists and calls again.
 
@@ -627,7 +695,8 @@ def step_kernel(fp: FloatArray, ip: IntArray, pos: FloatArray, vel: FloatArray, 
     if n_pairs >= 0:
         _second_half(fp, ip, idx, grp, shapes, refs, vrefs, hdisc, tol, lev_nb, lev_tr, weights, dt, wf, wi,
                      geoms, cs, cursor, factors, phi, sorted_xy, in_region, defer, sensed_start, sensed,
-                     saved, norm_prev, u, e_s, f_hat, degree, norm, out_ranges, new_ranges)
+                     saved, norm_prev, u, e_s, f_hat, degree, norm, out_ranges, new_ranges, env_terms,
+                     env_limit)
     return n_pairs
 
 
@@ -640,7 +709,7 @@ def pack_params(params: ControllerParams) -> tuple[FloatArray, IntArray, FloatAr
     """Float and switch vectors of ``params``, the basis levels and h times the disc points."""
     p = params
     h = p.sensing_horizon
-    fp = np.zeros(24)
+    fp = np.zeros(25)
     fp[[K_G, K_V, BETA, K_Q, GAMMA, K_F, APF_C, DET_RANGE, RANGE_FACTOR, HORIZON, RANGE_MIN]] = (
         p.k_g, p.k_v, p.beta, p.k_q, p.gamma, p.k_F, p.apf_c, p.detection_range, p.range_factor, h,
         p.range_min)
@@ -650,11 +719,11 @@ def pack_params(params: ControllerParams) -> tuple[FloatArray, IntArray, FloatAr
     fp[[APF_SPEED_GAIN, APF_SPEED_MAX, SHAPE_ACCEL_MAX, MIN_DISTANCE, RBF_WIDTH_SQ, PI_H2]] = (
         p.apf_speed_gain, p.apf_speed_max, p.shape_accel_max, p.min_distance, p.rbf_width**2,
         np.pi * h * h)
-    fp[YIELD_CLEARANCE] = p.apf_yield_clearance
-    ip = np.zeros(7, dtype=np.int64)
-    ip[[ADAPTIVE, SCALES_WITH_RANGE, IMAGES, YIELDS, SHAPE_VELOCITY, APF_VELOCITY, NETWORK]] = (
+    fp[YIELD_CLEARANCE], fp[ENVELOPE_SHARE] = p.apf_yield_clearance, p.envelope_share
+    ip = np.zeros(8, dtype=np.int64)
+    ip[[ADAPTIVE, SCALES_WITH_RANGE, IMAGES, YIELDS, SHAPE_VELOCITY, APF_VELOCITY, NETWORK, ENVELOPE]] = (
         p.range_mode == "adaptive", p.apf_scales_with_range, p.boundary_images, p.apf_outside_yields,
-        p.shape_mode == "velocity", p.apf_mode == "velocity", p.network)
+        p.shape_mode == "velocity", p.apf_mode == "velocity", p.network, p.envelope)
     lev_nb = np.asarray(p.rbf_neighbor_levels, dtype=np.float64)
     lev_tr = np.asarray(p.rbf_tracking_levels, dtype=np.float64)
     # the reference's points, scaled as it does; (2, K)

@@ -103,6 +103,14 @@ class ControllerParams:
         rbf_tracking_levels: Centre coordinates on each axis of e_ivr = v_i - v_r, m/s.
         rbf_width: Width eta of eq. (19), m/s.
         network: Whether the RBF term is used at all (False removes it and freezes the weights).
+        envelope: Keep every robot inside the velocities its actuators can hold
+            (:mod:`swarm_mj.law.envelope`): a reference governor on the velocity offsets and
+            feedback that dominates the plant's declared growth. It needs the observation's
+            envelope (the force limit over the mass, and the declared growth); without one, or with
+            False, the law is as before it existed.
+        envelope_share: eta: the largest share of the actuators' limit that the plant's declared
+            bound may take at the velocity a robot is asked for; the rest is left to feedback.
+            Dimensionless, in (0, 1].
     """
 
     k_g: float = 1.4
@@ -141,6 +149,8 @@ class ControllerParams:
     rbf_tracking_levels: tuple[float, ...] = (-6.0, 0.0, 6.0)
     rbf_width: float = 6.0
     network: bool = True
+    envelope: bool = True
+    envelope_share: float = 0.75
 
 
 def rbf_centres(params: ControllerParams) -> FloatArray:

@@ -41,6 +41,7 @@ PAPER_LITERAL = ControllerParams(
     apf_accel_max=math.inf,
     apf_taper=0.0,  # eq. (9) drops to zero at d
     network=True,
+    envelope=False,  # the paper has no actuator limit, and no envelope
 )
 
 PRESETS: dict[str, ControllerParams] = {"shipped": SHIPPED, "paper_literal": PAPER_LITERAL}

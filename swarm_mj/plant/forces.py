@@ -85,6 +85,24 @@ DISTURBANCE_MODELS: dict[
 }
 
 
+# The declared growth of each model: rows (axis, |coefficient|, power of |v_x|, power of |v_y|) of a
+# bound |f_axis(v)| <= sum_k |c_k| |v_x|^px_k |v_y|^py_k, per unit mass (m/s^2). It is what a robot's
+# designer can know of the unknown dynamics (how fast they grow, not what they are at this instant),
+# and what the law's actuator envelope (swarm_mj.law.envelope) is computed from.
+GrowthFn = Callable[[Mapping[str, float]], list[tuple[int, float, int, int]]]
+DYNAMICS_GROWTH: dict[str, GrowthFn] = {
+    "paper": lambda c: [(0, abs(c["c_xx"]), 2, 0), (0, abs(c["c_yyy"]), 0, 3),
+                        (1, abs(c["c_x"]), 1, 0), (1, abs(c["c_xxyy"]), 2, 2)],
+    "linear_drag": lambda c: [(0, abs(c["c"]), 1, 0), (1, abs(c["c"]), 0, 1)],
+    "none": lambda c: [],
+}
+# |w_x| <= 0.3 amplitude and |w_y| <= 0.3 amplitude for the paper's disturbance (tau < 1)
+DISTURBANCE_BOUND: dict[str, Callable[[Mapping[str, float]], float]] = {
+    "paper": lambda c: 0.3 * abs(c["amplitude"]),
+    "none": lambda c: 0.0,
+}
+
+
 class Plant:
     """The unknown part of eq. (2) for one run: f_i(v) + w_i(t), as accelerations."""
 
@@ -111,6 +129,16 @@ class Plant:
     def w(self, t: float) -> FloatArray:
         """Disturbance w_i(t), (N, 2), m/s^2."""
         return self._w(t, self.tau, self.w_params)
+
+    def declared_bound(self) -> FloatArray:
+        """The plant's declared bound on |f_i(v) + w_i(t)| per axis, as rows (axis, coefficient,
+        power of |v_x|, power of |v_y|), (K, 4), m/s^2 (see :data:`DYNAMICS_GROWTH`): the
+        disturbance's bound is a row of powers 0 on each axis."""
+        rows = [*DYNAMICS_GROWTH[self.dynamics](self.f_params)]
+        w = DISTURBANCE_BOUND[self.disturbance](self.w_params)
+        if w > 0.0:
+            rows += [(0, w, 0, 0), (1, w, 0, 0)]
+        return np.array([r for r in rows if r[1] > 0.0], dtype=np.float64).reshape(-1, 4)
 
     def accel(self, t: float, v: FloatArray) -> FloatArray:
         """f_i(v) + w_i(t), (N, 2), m/s^2 (the readable reference of the step loop's compiled

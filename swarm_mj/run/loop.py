@@ -28,7 +28,7 @@ from swarm_mj.plant.kernels import PlantKernel, speeds_within, tally_contacts, w
 from swarm_mj.scenario.expectations import METRICS, CheckResult, Expectation, evaluate, parse_expectation
 from swarm_mj.scenario.load import check_run
 from swarm_mj.scenario.schema import FailEvent, Scenario
-from swarm_mj.types import Dynamics, FloatArray, RunStatus, StepName
+from swarm_mj.types import Dynamics, FloatArray, IntArray, RunStatus, StepName
 from swarm_mj.world.events import Formations, choose_failures
 from swarm_mj.world.initial import sample_initial_state
 from swarm_mj.world.model import ModelIndex, compiled_model, index_model
@@ -268,7 +268,9 @@ class Simulation:
             self.controller.configure(self.params)
         self.controller_name = api.controller_name(self.controller)
         self.controller.reset(n, api.RobotInfo(scenario.robots.mass, scenario.robots.radius,
-                                               scenario.robots.force_limit), sim.control_period)
+                                               scenario.robots.force_limit,
+                                               tuple(map(tuple, self.plant.declared_bound().tolist()))),
+                              sim.control_period)
         self.sensing_range = float(getattr(self.controller, "sensing_range", api.DEFAULT_SENSING_RANGE))
         self._internals = getattr(self.controller, "internals", None)
         self.formations = Formations(scenario)
@@ -372,8 +374,21 @@ class Simulation:
         robots = ", ".join(str(k) for k in bad[:5]) + (" ..." if len(bad) > 5 else "")
         fastest = float(np.nanmax(np.where(np.isfinite(speed[bad]), speed[bad], np.inf)))
         return (f"diverged at t={t:.3f} s: robot(s) {robots} reached {fastest:.3g} m/s "
-                f"(simulation.speed_limit {limit:g}); likely cause: the unknown dynamics f_i outgrew "
-                "the control authority (raise robots.force_limit or the network's gain)")
+                f"(simulation.speed_limit {limit:g}){self._margin(t, v, bad)}; likely cause: the "
+                "unknown dynamics f_i outgrew the control authority (raise robots.force_limit or the "
+                "network's gain)")
+
+    def _margin(self, t: float, v: FloatArray, bad: IntArray) -> str:
+        """The actuator margin of the fastest finite robot among ``bad``: its force limit per axis
+        less the plant's push on it (m |f_i(v) + w_i(t)| on its larger axis), N."""
+        finite = bad[np.all(np.isfinite(v[bad]), axis=1)]
+        if not len(finite):
+            return ""
+        k = int(finite[np.argmax(np.linalg.norm(v[finite], axis=1))])
+        mass, limit = self.scenario.robots.mass, self.scenario.robots.force_limit
+        push = mass * float(np.max(np.abs(self.plant.f(v[k : k + 1])[0] + self.plant.w(t)[k])))
+        return (f"; robot {k} at {np.linalg.norm(v[k]):.3g} m/s: the plant pushes it with {push:.3g} N "
+                f"against {limit:g} N per axis (actuator margin {limit - push:.3g} N)")
 
     def _check(self, exp: Expectation, result: RunResult) -> CheckResult:
         """Evaluate one expectation; a contact metric in the ideal dynamics, or a metric of the law's

@@ -10,6 +10,8 @@ import typing
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from swarm_mj.files.inputs import (
     LIMITS,
     InputError,
@@ -20,7 +22,8 @@ from swarm_mj.files.inputs import (
     short,
 )
 from swarm_mj.geometry import regions
-from swarm_mj.plant.forces import DISTURBANCE_MODELS, DYNAMICS_MODELS
+from swarm_mj.law.envelope import bound
+from swarm_mj.plant.forces import DISTURBANCE_MODELS, DYNAMICS_MODELS, Plant
 from swarm_mj.scenario.budget import check_limits, pillar_count
 from swarm_mj.scenario.convert import Converter, Located, check_bounds, require
 from swarm_mj.scenario.registry import scenario_path
@@ -40,7 +43,7 @@ from swarm_mj.scenario.schema import (
     ScenarioError,
     SimulationConfig,
 )
-from swarm_mj.types import Dynamics
+from swarm_mj.types import Dynamics, FloatArray
 
 
 def _validate(s: Scenario, conv: Converter) -> None:
@@ -120,6 +123,8 @@ def _validate(s: Scenario, conv: Converter) -> None:
             require(key in defaults, conv, ("plant", part, "params", key),
                      f"unknown parameter of {choice.model!r}; allowed: {', '.join(defaults) or 'none'}")
 
+    check_reference_speeds(s, conv)
+
     # Walls must not overlap a start area (robots would start inside them).
     for k, w in enumerate(s.walls):
         require(min(w.size) > 0, conv, ("walls", k, "size"), f"{list(w.size)!r} must be > 0")
@@ -144,6 +149,35 @@ def _validate(s: Scenario, conv: Converter) -> None:
         require(check.time is None or check.time <= sim.duration + 1e-9, conv, ("expect", k),
                  f"{text!r}: t={check.time} is after the end of the run ({sim.duration} s)")
     check_limits(s, conv)
+
+
+def check_reference_speeds(s: Scenario, conv: Converter) -> None:
+    """Refuse a reference velocity that no law can hold: one at which the plant's declared bound
+    (:meth:`swarm_mj.plant.forces.Plant.declared_bound`) asks more than ``robots.force_limit`` per
+    axis. A robot moving with its region there could not be braked (swarm_mj.law.envelope). Checked
+    for each group's reference over the run (it may accelerate) and each merge's velocity."""
+    pl = s.plant
+    terms = Plant(pl.dynamics.model, pl.dynamics.params, pl.disturbance.model, pl.disturbance.params,
+                  np.ones(1)).declared_bound()
+    if not len(terms):
+        return
+    limit = s.robots.force_limit / s.robots.mass  # m/s^2
+    times = np.linspace(0.0, s.simulation.duration, 65)
+    cases: list[tuple[tuple[str | int, ...], FloatArray]] = []
+    for k, g in enumerate(s.group_list()):
+        at = ("groups", k, "reference", "velocity") if s.groups else ("reference", "velocity")
+        v0, acc = np.asarray(g.reference.velocity, float), np.asarray(g.reference.acceleration, float)
+        cases.append((at, v0[None, :] + times[:, None] * acc[None, :]))
+    for k, ev in enumerate(s.events):
+        if ev.merge is not None:
+            cases.append((("events", k, "merge", "velocity"), np.asarray(ev.merge.velocity, float)[None, :]))
+    for at, v in cases:
+        need = bound(terms, v).max(axis=1)
+        worst = int(np.argmax(need))
+        require(need[worst] <= limit, conv, at,
+                 f"at {v[worst, 0]:g}, {v[worst, 1]:g} m/s the plant's declared bound is "
+                 f"{need[worst] * s.robots.mass:.3g} N per axis, over robots.force_limit "
+                 f"({s.robots.force_limit:g} N): no law can hold a robot moving with its region there")
 
 
 def _validate_obstacles(s: Scenario, conv: Converter) -> None:

@@ -568,6 +568,7 @@ BOUNDS: dict[type, dict[str, Bound]] = {
         "rbf_neighbor_levels": _SPEED,
         "rbf_tracking_levels": _SPEED,
         "rbf_width": Bound(1e-6, 1e6, unit=" m/s"),
+        "envelope_share": Bound(0, 1, lo_open=True, allowed="in (0, 1] (a share of the force limit)"),
     },
 }
 """The allowed range of every numeric field, by class and field name (a tuple's elements and a

@@ -18,6 +18,8 @@ from chase import chase
 from swarm_mj.geometry import regions
 from swarm_mj.law import paper as ctl
 from swarm_mj.law import paper_compiled as compiled
+from swarm_mj.law.envelope import Envelope
+from swarm_mj.plant.forces import Plant
 from swarm_mj.run.loop import Simulation
 from swarm_mj.scenario.load import load_scenario
 from swarm_mj.scenario.registry import scenario_path
@@ -145,15 +147,18 @@ def _synthetic(rng, n=24, groups=1, inactive=0, obstacles=0):
     active[:inactive] = False
     obstacle[:obstacles] = True
     ring = regions.Shape(a=4.5, b=3.0, a_in=1.0, b_in=0.7, angle=0.6)
+    # the paper's declared growth against actuators of 1.5 m/s^2: at these speeds (|v| ~ 1 m/s)
+    # the governor cuts some robots' offsets and the growth gain is of the order of k_v
+    envelope = Envelope(Plant("paper", {}, "paper", {}, np.ones(1)).declared_bound(), 1.5)
     if groups == 1:
         obs = ctl.Observation(p, v, np.array([0.4, -0.2]), np.array([0.5, 0.1]), ring, active,
-                              obstacle=obstacle if obstacles else None)
+                              obstacle=obstacle if obstacles else None, envelope=envelope)
     else:
         group = (np.arange(n) % 2).astype(np.int64)
         obs = ctl.Observation(p, v, np.array([[0.4, -0.2], [-1.0, 1.0]]),
                               np.array([[0.5, 0.1], [-0.3, 0.0]]),
                               (ring, regions.ellipse(3.0, 2.0, -0.3)), active, group=group,
-                              obstacle=obstacle if obstacles else None)
+                              obstacle=obstacle if obstacles else None, envelope=envelope)
     return obs
 
 
@@ -173,7 +178,8 @@ def test_every_mode_matches_the_reference(groups, inactive, obstacles):
                                       apf_taper=taper, boundary_images=images, apf_scales_with_range=scales,
                                       apf_outside_yields=yields, objective_scale=scale, network=k % 3 != 0,
                                       shape_accel_max=(4.0, np.inf)[k % 5 == 0],
-                                      apf_yield_clearance=(0.4, 0.0, 1.5)[k % 7 % 3])
+                                      apf_yield_clearance=(0.4, 0.0, 1.5)[k % 7 % 3],
+                                      envelope=k % 2 == 0)
         state = ctl.initial_state(params, len(obs.positions))
         weights = rng.normal(scale=0.2, size=state.weights.shape)
         state = ctl.ControllerState(weights, rng.uniform(0.6, 3.0, len(obs.positions)))
