@@ -31,7 +31,7 @@ the command are shaped by how fast the unknown dynamics may grow.
 
 from __future__ import annotations
 
-from typing import NamedTuple
+from typing import NamedTuple, cast
 
 import numpy as np
 
@@ -76,7 +76,7 @@ def growth_gain(terms: FloatArray, corner: FloatArray) -> FloatArray:
             jac[:, a, 0] += c * px_i * ax ** (px_i - 1) * ay**py_i
         if py_i > 0:
             jac[:, a, 1] += c * py_i * ax**px_i * ay ** (py_i - 1)
-    return np.sqrt(np.einsum("nab,nab->n", jac, jac))
+    return cast(FloatArray, np.sqrt(np.einsum("nab,nab->n", jac, jac)))  # numpy: Any
 
 
 def governor(terms: FloatArray, v_r: FloatArray, offset: FloatArray, limit: float) -> FloatArray:

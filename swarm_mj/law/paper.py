@@ -68,6 +68,15 @@ consensus of eq. (13)-(14) does not pull a robot back onto a pillar it steers ar
 not neighbours: they send no velocity and count for no degree or density. Without pillars the step
 is exactly what it was before they existed.
 
+The actuator envelope (``envelope``, not in the paper, whose plant has no force limit): with
+``Observation.envelope`` (the force limit over the mass and the plant's declared growth, never f_i
+itself) the velocity offsets v_is + v_ic are scaled down where the velocity they ask for would let
+the plant's declared bound take more than ``envelope_share`` of the actuators (a reference
+governor), and u_i gets -L_i e_ivr, a feedback whose gain L_i bounds the plant's Jacobian between
+v_i and the command, so that no robot meets the finite-time escape of the paper's f_i. Inside a
+formed swarm at the paper's 5 m/s along x, L_i is 0.2 1/s against k_v beta = 8 1/s. See
+:mod:`swarm_mj.law.envelope` and ``docs/envelope.md``.
+
 Decisions the paper leaves open are fields of :class:`ControllerParams`; see the README for the
 evidence behind the defaults.
 """

@@ -10,8 +10,8 @@ from collections.abc import Callable
 import numpy as np
 
 from swarm_mj.law import paper as ctl
-from swarm_mj.law.envelope import Envelope
 from swarm_mj.law.api import DEFAULT_SENSING_RANGE, RobotInfo, Sensed
+from swarm_mj.law.envelope import Envelope
 from swarm_mj.law.params import ControllerParams
 from swarm_mj.types import STEPS, FloatArray, StepName
 

@@ -683,7 +683,8 @@ def step_kernel(fp: FloatArray, ip: IntArray, pos: FloatArray, vel: FloatArray, 
                  saved: FloatArray, norm_prev: FloatArray, env_terms: FloatArray, env_limit: float) -> int:
     """A whole step in one call (each call from Python costs about 60 ns per array argument):
     :func:`_first_half`, then :func:`_second_half`; the workspace's arrays last, as
-    :attr:`_Workspace.scratch` holds them, then the envelope's terms and limit. Returns the number of pairs, or -1 when the
+    :attr:`_Workspace.scratch` holds them, then the envelope's terms and limit. Returns the number
+    of pairs, or -1 when the
     neighbour lists are too short: nothing but pass 1's scratch has then been written (the weights
     not yet updated), and the caller grows the lists and calls again.
 

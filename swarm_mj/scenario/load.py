@@ -165,7 +165,9 @@ def check_reference_speeds(s: Scenario, conv: Converter) -> None:
     times = np.linspace(0.0, s.simulation.duration, 65)
     cases: list[tuple[tuple[str | int, ...], FloatArray]] = []
     for k, g in enumerate(s.group_list()):
-        at = ("groups", k, "reference", "velocity") if s.groups else ("reference", "velocity")
+        at: tuple[str | int, ...] = ("reference", "velocity")
+        if s.groups:
+            at = ("groups", k, *at)
         v0, acc = np.asarray(g.reference.velocity, float), np.asarray(g.reference.acceleration, float)
         cases.append((at, v0[None, :] + times[:, None] * acc[None, :]))
     for k, ev in enumerate(s.events):

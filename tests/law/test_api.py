@@ -94,7 +94,8 @@ def test_a_controller_gets_n_robots_its_body_and_the_control_period():
     Simulation(sc, controller=law, duration=0.1)
     assert law.n == sc.robots.count and law.dt == sc.simulation.control_period
     # and the plant's declared growth (swarm_mj.law.envelope), never the plant itself
-    bound = ((0, 0.02, 2, 0), (0, 0.1, 0, 3), (1, 0.01, 1, 0), (1, 0.03, 2, 2), (0, 0.3, 0, 0), (1, 0.3, 0, 0))
+    bound = ((0, 0.02, 2, 0), (0, 0.1, 0, 3), (1, 0.01, 1, 0), (1, 0.03, 2, 2),
+             (0, 0.3, 0, 0), (1, 0.3, 0, 0))
     assert law.robot == RobotInfo(sc.robots.mass, sc.robots.radius, sc.robots.force_limit, bound)
 
 

@@ -122,6 +122,11 @@ def test_the_governor_caps_a_command_the_actuators_cannot_hold():
     assert 5.5 < top < cap + 0.3
 
 
+def _copy(state: ctl.ControllerState) -> ctl.ControllerState:
+    assert state.ranges is not None
+    return ctl.ControllerState(state.weights.copy(), state.ranges.copy())
+
+
 def test_the_compiled_step_governs_as_the_reference_does():
     # a swarm fast enough that the governor cuts most offsets and the growth gain is large
     rng = np.random.default_rng(5)
@@ -137,11 +142,11 @@ def test_the_compiled_step_governs_as_the_reference_does():
                    ControllerParams(envelope_share=0.4)):
         state = ctl.initial_state(params, n)
         state = ctl.ControllerState(rng.normal(scale=0.3, size=state.weights.shape), state.ranges)
-        a, _ = ctl.step(params, ctl.ControllerState(state.weights.copy(), state.ranges.copy()), obs, 0.01)
-        b, _ = compiled.step(params, ctl.ControllerState(state.weights.copy(), state.ranges.copy()), obs, 0.01)
+        a, _ = ctl.step(params, _copy(state), obs, 0.01)
+        b, _ = compiled.step(params, _copy(state), obs, 0.01)
         np.testing.assert_allclose(b.u, a.u, rtol=0, atol=1e-12 * np.max(np.abs(a.u)))
         np.testing.assert_allclose(b.e_s, a.e_s, rtol=0, atol=1e-12 * np.max(np.abs(a.e_s)))
         off = replace(params, envelope=False)
-        c, _ = ctl.step(off, ctl.ControllerState(state.weights.copy(), state.ranges.copy()), obs, 0.01)
+        c, _ = ctl.step(off, _copy(state), obs, 0.01)
         lam_cut += int(np.sum(np.abs(c.u - a.u) > 1e-6))
     assert lam_cut > n  # the envelope changed the forces of many robots

@@ -10,6 +10,7 @@ from __future__ import annotations
 import itertools
 import json
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -25,6 +26,7 @@ from swarm_mj.scenario.load import load_scenario
 from swarm_mj.scenario.registry import scenario_path
 
 TOL = 1e-12
+SPEEDS = Path(__file__).resolve().parents[2] / "scenarios" / "speeds"
 FIELDS = ("u", "e_s", "f_hat", "degree", "ranges", "weight_norm_sq")
 
 
@@ -89,10 +91,12 @@ def captured():
         # different lengths, which the default's 3 x 3 x 3 x 3 cannot tell apart
         "narrow_space_441": _capture("narrow_space", {"controller.rbf_tracking_levels": "[-9,-6,-3,0,3,6,9]"},
                                      1.5, 30),
+        # moving at 5 m/s along y: the actuator envelope's governor and growth gain at work
+        "speeds_y5": _capture(str(SPEEDS / "y5.yaml"), {}, 1.5, 30),
     }
 
 
-@pytest.mark.parametrize("name", ["narrow_space", "merging", "robot_loss", "narrow_space_441"])
+@pytest.mark.parametrize("name", ["narrow_space", "merging", "robot_loss", "narrow_space_441", "speeds_y5"])
 def test_compiled_step_matches_the_reference_on_captured_inputs(captured, name):
     steps = captured[name]
     assert len(steps) >= 4
@@ -103,6 +107,12 @@ def test_compiled_step_matches_the_reference_on_captured_inputs(captured, name):
         assert len(out.pairs[0]) > 0  # the robots do sense one another
     if name == "merging":
         assert all(len(np.unique(obs.group)) == 2 for _, _, obs, _ in steps)
+    if name == "speeds_y5":  # the envelope changes these steps' forces
+        params, state, obs, dt = steps[1]
+        assert obs.envelope is not None and len(obs.envelope.terms) == 6
+        plain, _ = ctl.step(replace(params, envelope=False), _copy_state(state), obs, dt)
+        governed, _ = ctl.step(params, _copy_state(state), obs, dt)
+        assert np.sum(np.abs(plain.u - governed.u) > 0.1) >= 5
     if name == "robot_loss":
         late = [obs for _, _, obs, _ in steps if not obs.active.all()]
         assert late and all(obs.obstacle is not None and obs.obstacle.sum() > 0 for obs in late)

@@ -8,6 +8,7 @@ import pytest
 
 from swarm_mj import parse_scenario
 from swarm_mj.law import paper as ctl
+from swarm_mj.law.envelope import Envelope
 from swarm_mj.plant.forces import Plant
 from swarm_mj.run.loop import Simulation
 from swarm_mj.world.initial import sample_initial_state
@@ -28,13 +29,15 @@ def _reference_run(sc):
     v_r = np.asarray(sc.reference.velocity)
     inv_m = 1.0 / m
     force = np.zeros_like(p)
+    # what the robots know of their actuators and of the plant's growth (the law's envelope)
+    envelope = Envelope(plant.declared_bound(), limit / m)
     samples = []
     for k in range(round(sc.simulation.duration / dt)):
         t = k * dt
         if k % every == 0:
             samples.append(p.copy())
             obs = ctl.Observation(p.copy(), v.copy(), np.asarray(sc.reference.position) + v_r * t, v_r,
-                                  sched.shape_at(t), np.ones(len(p), bool))
+                                  sched.shape_at(t), np.ones(len(p), bool), envelope=envelope)
             out, state = ctl.step(params, state, obs, sc.simulation.control_period)
             force = np.clip(m * out.u, -limit, limit)
         a = (force + m * plant.accel(t, v)) * inv_m

@@ -34,12 +34,20 @@ def test_bad_values_fail_before_any_run():
 
 
 def test_failed_run_is_a_row_not_an_exception():
-    job = jobs(TEXT, "t.yaml", {"robots.force_limit": ["0.001"], "plant.dynamics.params.c_xx": ["50.0"]},
-               [0], ["ideal"])[0]
-    row = run_job(job)
+    # a reference at rest and no disturbance: the plant's declared bound allows the scenario (a
+    # reference no law can hold is refused before any run), but the robots start moving
+    grid = {"robots.force_limit": ["0.001"], "plant.dynamics.params.c_xx": ["50.0"],
+            "reference.velocity": ["[0.0, 0.0]"], "plant.disturbance.model": ["none"]}
+    row = run_job(jobs(TEXT, "t.yaml", grid, [0], ["ideal"])[0])
     # f_x = 50 v_x^2 against a 1 mN actuator: the speed runs away and the divergence guard stops the run
     assert row["passed"] is False and row["status"] == "diverged"
     assert row["error"].startswith("diverged at t=") and "f_i outgrew the control authority" in row["error"]
+
+
+def test_a_reference_no_law_can_hold_fails_before_any_run():
+    grid = {"robots.force_limit": ["0.001"], "plant.dynamics.params.c_xx": ["50.0"]}
+    with pytest.raises(ScenarioError, match=r"reference.velocity: at 1, 0 m/s .* no law can hold"):
+        jobs(TEXT, "t.yaml", grid, [0], ["ideal"])
 
 
 def test_sweep_is_the_product_resumable_and_equal_across_workers(tmp_path):

@@ -27,6 +27,7 @@ negative_gain.yaml: '{path}:7: controller.k_v: -1.0 must be a finite number >= 0
 negative_radius.yaml: '{path}:1: robots.radius: -0.2 must be a positive finite number'
 not_yaml.yaml: '{path}:2: not valid YAML: expected '','' or ''}'', but got '':'''
 only_comment.yaml: '{path}: the file is empty; a scenario is a YAML mapping of sections'
+reference_too_fast.yaml: '{path}:3: reference.velocity: at 0, 7 m/s the plant''s declared bound is 34.6 N per axis, over robots.force_limit (30 N): no law can hold a robot moving with its region there'
 region_after_end.yaml: '{path}:6: regions[1].start: 9.0 is after the end of the run (simulation.duration 5.0)'
 region_too_small.yaml: '{path}:5: regions[0].shape: region of 0.283 m^2 cannot hold 6 robots of radius 0.2 m (needs at least 0.831 m^2)'
 ring_inverted.yaml: '{path}:5: regions[0].inner: 4.0 must satisfy 0 < inner < outer (3.0)'
