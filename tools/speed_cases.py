@@ -43,9 +43,9 @@ def case(axis: str, v: float) -> str:
     ellipse = "[18.0, 5.0]" if axis == "x" else "[5.0, 18.0]"
     c = wall_lo + 5.0
     if axis == "x":
-        walls = [f"{{center: [{c:g}, 13.5], size: [10.0, 13.0]}}", f"{{center: [{c:g}, -13.5], size: [10.0, 13.0]}}"]
+        walls = [f"{{center: [{c:g}, {y:g}], size: [10.0, 13.0]}}" for y in (13.5, -13.5)]
     else:
-        walls = [f"{{center: [13.5, {c:g}], size: [13.0, 10.0]}}", f"{{center: [-13.5, {c:g}], size: [13.0, 10.0]}}"]
+        walls = [f"{{center: [{x:g}, {c:g}], size: [13.0, 10.0]}}" for x in (13.5, -13.5)]
     checks = [f"{x} at t={t:g}" for t in (circle_check, t_gap, t_end) for x in FILL]
     checks += ["robot_wall_contacts == 0 always", "wall_penetrations == 0 always",
                "robot_robot_contacts == 0 after t=5", "min_distance > 0.4 after t=5"]
