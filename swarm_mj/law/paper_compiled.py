@@ -190,6 +190,7 @@ def _step(params: ControllerParams, state: ctl.ControllerState, obs: ctl.Observa
     u, e_s, f_hat = np.zeros((3, n, 2))  # the (N, 2) outputs in one allocation, the (N,) in another
     degree, norm, out_ranges = np.zeros((3, n))
     new_ranges = ranges_all.copy()
+    # the envelope's one switch: terms passed or none (the kernels pack no copy of it)
     envelope = obs.envelope
     if envelope is not None and params.envelope:
         env_terms = np.ascontiguousarray(envelope.terms, dtype=np.float64).reshape(-1, 4)

@@ -72,9 +72,9 @@ from swarm_mj.types import FloatArray, IntArray
 K_G, K_V, BETA, K_Q, GAMMA, K_F, APF_C, DET_RANGE, RANGE_FACTOR, HORIZON, RANGE_MIN = range(11)
 RANGE_TAU, IMAGE_FACTOR, APF_ACCEL_MAX, OBSTACLE_RANGE, SHAPE_SPEED_MAX, APF_TAPER = range(11, 17)
 APF_SPEED_GAIN, APF_SPEED_MAX, SHAPE_ACCEL_MAX, MIN_DISTANCE, RBF_WIDTH_SQ, PI_H2 = range(17, 23)
-YIELD_CLEARANCE, ENVELOPE_SHARE = 23, 24
+YIELD_CLEARANCE = 23
 # Indices of the packed switches.
-ADAPTIVE, SCALES_WITH_RANGE, IMAGES, YIELDS, SHAPE_VELOCITY, APF_VELOCITY, NETWORK, ENVELOPE = range(8)
+ADAPTIVE, SCALES_WITH_RANGE, IMAGES, YIELDS, SHAPE_VELOCITY, APF_VELOCITY, NETWORK = range(7)
 
 
 
@@ -478,12 +478,13 @@ def _pass2(fp: FloatArray, ip: IntArray, va: FloatArray, idx: IntArray, na: int,
     ||decay Phi + drive (x) phi||^2 =
     decay^2 ||Phi||^2 + 2 decay drive . (Phi^T phi) + |drive|^2 ||phi||^2.
 
-    With the envelope (``env_terms`` not empty), the velocity offsets are first scaled by the
-    reference governor (``env_limit`` = eta a_max, m/s^2) and u gets the growth feedback.
+    With the envelope (``env_terms`` not empty: the caller passes none when
+    ``ControllerParams.envelope`` is off), the velocity offsets are first scaled by the reference
+    governor (``env_limit`` = eta a_max, m/s^2) and u gets the growth feedback.
     """
     shape_velocity = ip[SHAPE_VELOCITY] != 0
     apf_velocity = ip[APF_VELOCITY] != 0
-    enveloped = ip[ENVELOPE] != 0 and len(env_terms) > 0
+    enveloped = len(env_terms) > 0
     if enveloped and (shape_velocity or apf_velocity):
         for a in range(na):  # the reference governor on v_is + v_ic (law.paper._governed)
             g = grp[a]
@@ -684,9 +685,8 @@ def step_kernel(fp: FloatArray, ip: IntArray, pos: FloatArray, vel: FloatArray, 
     """A whole step in one call (each call from Python costs about 60 ns per array argument):
     :func:`_first_half`, then :func:`_second_half`; the workspace's arrays last, as
     :attr:`_Workspace.scratch` holds them, then the envelope's terms and limit. Returns the number
-    of pairs, or -1 when the
-    neighbour lists are too short: nothing but pass 1's scratch has then been written (the weights
-    not yet updated), and the caller grows the lists and calls again.
+    of pairs, or -1 when the neighbour lists are too short: nothing but pass 1's scratch has then
+    been written (the weights not yet updated), and the caller grows the lists and calls again.
 
     The kernels return no arrays: boxing one runs Python code (numba unpickles its dtype) where a
     Ctrl-C would land as a SystemError instead of a KeyboardInterrupt.
@@ -710,7 +710,7 @@ def pack_params(params: ControllerParams) -> tuple[FloatArray, IntArray, FloatAr
     """Float and switch vectors of ``params``, the basis levels and h times the disc points."""
     p = params
     h = p.sensing_horizon
-    fp = np.zeros(25)
+    fp = np.zeros(24)
     fp[[K_G, K_V, BETA, K_Q, GAMMA, K_F, APF_C, DET_RANGE, RANGE_FACTOR, HORIZON, RANGE_MIN]] = (
         p.k_g, p.k_v, p.beta, p.k_q, p.gamma, p.k_F, p.apf_c, p.detection_range, p.range_factor, h,
         p.range_min)
@@ -720,11 +720,11 @@ def pack_params(params: ControllerParams) -> tuple[FloatArray, IntArray, FloatAr
     fp[[APF_SPEED_GAIN, APF_SPEED_MAX, SHAPE_ACCEL_MAX, MIN_DISTANCE, RBF_WIDTH_SQ, PI_H2]] = (
         p.apf_speed_gain, p.apf_speed_max, p.shape_accel_max, p.min_distance, p.rbf_width**2,
         np.pi * h * h)
-    fp[YIELD_CLEARANCE], fp[ENVELOPE_SHARE] = p.apf_yield_clearance, p.envelope_share
-    ip = np.zeros(8, dtype=np.int64)
-    ip[[ADAPTIVE, SCALES_WITH_RANGE, IMAGES, YIELDS, SHAPE_VELOCITY, APF_VELOCITY, NETWORK, ENVELOPE]] = (
+    fp[YIELD_CLEARANCE] = p.apf_yield_clearance
+    ip = np.zeros(7, dtype=np.int64)
+    ip[[ADAPTIVE, SCALES_WITH_RANGE, IMAGES, YIELDS, SHAPE_VELOCITY, APF_VELOCITY, NETWORK]] = (
         p.range_mode == "adaptive", p.apf_scales_with_range, p.boundary_images, p.apf_outside_yields,
-        p.shape_mode == "velocity", p.apf_mode == "velocity", p.network, p.envelope)
+        p.shape_mode == "velocity", p.apf_mode == "velocity", p.network)
     lev_nb = np.asarray(p.rbf_neighbor_levels, dtype=np.float64)
     lev_tr = np.asarray(p.rbf_tracking_levels, dtype=np.float64)
     # the reference's points, scaled as it does; (2, K)
